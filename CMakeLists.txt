@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(mawpf VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MAWPF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MAWPF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MAWPF_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MAWPF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# One library holds everything; apps/ is a thin main. Sources are globbed so
+# that a new module is one new .cpp/.hpp pair and one test file beside it.
+file(GLOB MAWPF_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+add_library(mawpf_lib STATIC ${MAWPF_SOURCES})
+target_include_directories(mawpf_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(mawpf_lib PUBLIC CLI11::CLI11 Threads::Threads)
+set_target_properties(mawpf_lib PROPERTIES OUTPUT_NAME mawpf)
+
+add_executable(mawpf apps/main.cpp)
+target_link_libraries(mawpf PRIVATE mawpf_lib)
+
+if(MAWPF_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB MAWPF_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(mawpf_tests ${MAWPF_TESTS})
+  target_link_libraries(mawpf_tests PRIVATE mawpf_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(mawpf_tests PRIVATE
+    MAWPF_MAPS_DIR="${CMAKE_SOURCE_DIR}/../shared/maps"
+    MAWPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    MAWPF_BINARY="$<TARGET_FILE:mawpf>")
+  add_dependencies(mawpf_tests mawpf)
+  gtest_discover_tests(mawpf_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "MAWPF_MAPS=${CMAKE_SOURCE_DIR}/../shared/maps")
+endif()
+
+if(MAWPF_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB MAWPF_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
+  foreach(bench_src ${MAWPF_BENCHES})
+    get_filename_component(bench_name ${bench_src} NAME_WE)
+    add_executable(${bench_name} ${bench_src})
+    target_link_libraries(${bench_name} PRIVATE mawpf_lib benchmark::benchmark)
+  endforeach()
+endif()

@@ -1,0 +1,70 @@
+#include "mawpf/distance_table.hpp"
+
+namespace mawpf {
+
+DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal)
+    : model_(&model), goal_(goal), dist_(model.num_states(), kUnreachable) {
+  const std::uint32_t g = model.index(goal);
+  dist_[g] = 0;
+  frontier_.push_back(g);
+}
+
+void DistanceTable::expand_one() {
+  const std::uint32_t current = frontier_.front();
+  frontier_.pop_front();
+  const auto next_dist = static_cast<std::uint16_t>(dist_[current] + 1);
+  model_->for_each_predecessor(model_->state_at(current), [&](const AgentState& prev) {
+    const std::uint32_t p = model_->index(prev);
+    if (dist_[p] != kUnreachable) return;
+    dist_[p] = next_dist;
+    frontier_.push_back(p);
+  });
+  if (frontier_.empty()) frontier_.shrink_to_fit();
+}
+
+std::uint16_t DistanceTable::get_index(std::uint32_t index) {
+  // Distances are final once assigned (BFS layers), so stop as soon as set.
+  while (dist_[index] == kUnreachable && !frontier_.empty()) expand_one();
+  return dist_[index];
+}
+
+std::uint16_t DistanceTable::get(const AgentState& s) {
+  if (!model_->is_valid_state(s)) return kUnreachable;
+  return get_index(model_->index(s));
+}
+
+void DistanceTable::complete() {
+  while (!frontier_.empty()) expand_one();
+}
+
+std::size_t DistanceTable::bytes() const {
+  return dist_.capacity() * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t);
+}
+
+DistanceTables::DistanceTables(const Instance& instance)
+    : instance_(&instance), tables_(instance.num_agents()) {}
+
+DistanceTable& DistanceTables::agent(int i) {
+  if (!tables_[i]) tables_[i] = std::make_unique<DistanceTable>(*instance_->model, instance_->goals[i]);
+  return *tables_[i];
+}
+
+std::vector<int> DistanceTables::start_distances() {
+  std::vector<int> out;
+  for (int i = 0; i < instance_->num_agents(); ++i) out.push_back(get(i, instance_->starts[i]));
+  return out;
+}
+
+long long DistanceTables::lower_bound() {
+  long long sum = 0;
+  for (int d : start_distances()) sum += d;
+  return sum;
+}
+
+std::size_t DistanceTables::bytes() const {
+  std::size_t total = 0;
+  for (const auto& t : tables_) total += t ? t->bytes() : 0;
+  return total;
+}
+
+}  // namespace mawpf
