@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The whole test suite: installs the dependencies (Debian packages), builds,
+# and runs every GoogleTest test through CTest. `--sanitize` builds and runs
+# the same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
+# Benchmark maps are read from ../shared/maps (override with MAWPF_MAPS=DIR).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+if [ "${1:-}" = "--sanitize" ]; then
+  export BUILD_DIR=build-asan
+  bash scripts/build.sh -DMAWPF_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAWPF_BUILD_BENCH=OFF
+else
+  export BUILD_DIR=build
+  bash scripts/build.sh
+fi
+cd "$BUILD_DIR"
+ctest --output-on-failure -j "$(nproc)" --timeout 600

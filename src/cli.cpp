@@ -1,0 +1,48 @@
+#include "mawpf/cli.hpp"
+
+#include <iostream>
+
+#include "cli_internal.hpp"
+#include "mawpf/error.hpp"
+
+namespace mawpf::cli {
+
+int run(int argc, char** argv) { return run(argc, argv, std::cout, std::cerr); }
+
+int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"mawpf: multi-agent warehouse pathfinding for differential-drive AGVs"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "mawpf 0.1.0");
+  CLI::App* gen = app.add_subcommand("gen", "generate a random instance (scenario file)");
+  CLI::App* solve = app.add_subcommand("solve", "solve an instance and write a result file");
+  CLI::App* validate = app.add_subcommand("validate", "check a result file against the model");
+  const Action gen_action = add_gen(*gen);
+  const Action solve_action = add_solve(*solve);
+  const Action validate_action = add_validate(*validate);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version: CLI11 prints the right page
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    // One line: CLI11 messages are single sentences.
+    err << "error: " << e.what() << " (see mawpf --help)\n";
+    return 2;
+  }
+  const Streams streams{out, err};
+  try {
+    if (gen->parsed()) return gen_action(streams);
+    if (solve->parsed()) return solve_action(streams);
+    return validate_action(streams);
+  } catch (const InputError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const UsageError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    err << "error: out of memory\n";
+    return 2;
+  }
+}
+
+}  // namespace mawpf::cli

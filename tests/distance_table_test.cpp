@@ -1,0 +1,88 @@
+#include "mawpf/distance_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <queue>
+#include <unordered_map>
+
+#include "test_util.hpp"
+
+namespace mawpf {
+namespace {
+
+using testing::at;
+using testing::inline_map;
+
+// Forward BFS in the state graph: the oracle for the backward, lazy table.
+int forward_distance(const MotionModel& m, const AgentState& from, const AgentState& to) {
+  std::unordered_map<AgentState, int> dist{{from, 0}};
+  std::queue<AgentState> open;
+  open.push(from);
+  while (!open.empty()) {
+    const AgentState s = open.front();
+    open.pop();
+    if (s == to) return dist[s];
+    m.for_each_successor(s, [&](const AgentState& n) {
+      if (dist.emplace(n, dist[s] + 1).second) open.push(n);
+    });
+  }
+  return DistanceTable::kUnreachable;
+}
+
+TEST(DistanceTable, MovingOneCellFromRestTakesTwoSteps) {
+  auto grid = inline_map("...");
+  MotionModel m(*grid, ModelParams{});
+  DistanceTable table(m, at(*grid, 1, 0, 0, 0));
+  EXPECT_EQ(table.get(at(*grid, 1, 0, 0, 0)), 0);
+  EXPECT_EQ(table.get(at(*grid, 0, 0, 0, 0)), 2);  // stay+accelerate, forward+decelerate
+  EXPECT_EQ(table.get(at(*grid, 0, 0, 0, 1)), 1);
+  // Facing west: four rotation steps of 45 degrees, the last one landing on
+  // east may accelerate, then forward+decelerate.
+  EXPECT_EQ(table.get(at(*grid, 0, 0, 4, 0)), 5);
+}
+
+TEST(DistanceTable, UnreachableAndDeadEndStatesReportUnreachable) {
+  auto grid = inline_map("..@..");
+  MotionModel m(*grid, ModelParams{});
+  DistanceTable table(m, at(*grid, 0, 0, 0, 0));
+  EXPECT_EQ(table.get(at(*grid, 4, 0, 0, 0)), DistanceTable::kUnreachable);
+  EXPECT_EQ(table.get(at(*grid, 1, 0, 0, 1)), DistanceTable::kUnreachable);  // would hit the wall
+  EXPECT_EQ(table.get(AgentState{-1, 0, 0}), DistanceTable::kUnreachable);
+}
+
+TEST(DistanceTable, LazyBackwardSearchMatchesForwardSearchOnASharedMap) {
+  auto grid = testing::shared_map("room-32-32-4");
+  for (auto [vmax, trot] : {std::pair{2, 2}, {3, 3}}) {
+    ModelParams p;
+    p.vmax = vmax;
+    p.trot = trot;
+    MotionModel m(*grid, p);
+    const AgentState goal = at(*grid, 1, 1, 0, 0);
+    ASSERT_TRUE(m.is_valid_state(goal));
+    DistanceTable table(m, goal);
+    int checked = 0;
+    for (int c = 0; c < grid->num_cells() && checked < 12; c += 37) {
+      if (!grid->passable(c)) continue;
+      const AgentState s{c, static_cast<std::uint8_t>(trot), 0};
+      EXPECT_EQ(table.get(s), forward_distance(m, s, goal)) << "cell " << c;
+      ++checked;
+    }
+    EXPECT_EQ(checked, 12);
+    EXPECT_FALSE(table.is_complete());  // lazy: it stopped early
+    table.complete();
+    EXPECT_TRUE(table.is_complete());
+    EXPECT_LE(table.bytes(), m.num_states() * 2 + 64);
+  }
+}
+
+TEST(DistanceTable, TablesPerAgentGiveTheLowerBound) {
+  auto grid = inline_map(".....\n.....");
+  Instance instance = make_instance(grid, ModelParams{}, {at(*grid, 0, 0, 0, 0), at(*grid, 4, 1, 4, 0)},
+                                    {at(*grid, 1, 0, 0, 0), at(*grid, 3, 1, 4, 0)});
+  DistanceTables tables(instance);
+  EXPECT_EQ(tables.start_distances(), (std::vector<int>{2, 2}));
+  EXPECT_EQ(tables.lower_bound(), 4);
+}
+
+}  // namespace
+}  // namespace mawpf
