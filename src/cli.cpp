@@ -19,6 +19,11 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   const Action gen_action = add_gen(*gen);
   const Action solve_action = add_solve(*solve);
   const Action validate_action = add_validate(*validate);
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "gen" && std::string(argv[1]) != "solve" &&
+      std::string(argv[1]) != "validate") {
+    err << "error: unknown command '" << argv[1] << "' (commands: gen, solve, validate)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version: CLI11 prints the right page

@@ -13,12 +13,12 @@
 namespace mawpf {
 namespace {
 
-struct Run {
+struct CliRun {
   int code;
   std::string out, err;
 };
 
-Run mawpf_cli(std::vector<std::string> args) {
+CliRun mawpf_cli(std::vector<std::string> args) {
   args.insert(args.begin(), "mawpf");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -28,7 +28,7 @@ Run mawpf_cli(std::vector<std::string> args) {
 }
 
 // Exit code 2 and exactly one stderr line containing every fragment.
-void expect_bad_input(const Run& r, const std::vector<std::string>& fragments) {
+void expect_bad_input(const CliRun& r, const std::vector<std::string>& fragments) {
   EXPECT_EQ(r.code, 2) << r.err;
   ASSERT_FALSE(r.err.empty());
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
@@ -48,9 +48,9 @@ class CliTest : public ::testing::Test {
 };
 
 TEST_F(CliTest, SolveWritesAResultThatValidates) {
-  const Run solve = mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "pp", "-o", result});
+  const CliRun solve = mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "pp", "-o", result});
   ASSERT_EQ(solve.code, 0) << solve.err;
-  const Run check = mawpf_cli({"validate", "-m", map, result, "-i", scen});
+  const CliRun check = mawpf_cli({"validate", "-m", map, result, "-i", scen});
   EXPECT_EQ(check.code, 0) << check.out << check.err;
   EXPECT_NE(check.out.find("valid"), std::string::npos);
   const ResultFile r = load_result(result, load_map(map));
@@ -65,7 +65,7 @@ TEST_F(CliTest, TamperedResultIsInvalid) {
   const auto pos = text.find("soc=");
   text.replace(pos, text.find('\n', pos) - pos, "soc=1");
   const std::string tampered = dir.file("tampered.txt", text);
-  const Run check = mawpf_cli({"validate", "-m", map, tampered});
+  const CliRun check = mawpf_cli({"validate", "-m", map, tampered});
   EXPECT_EQ(check.code, 1);
   EXPECT_NE(check.out.find("soc"), std::string::npos) << check.out;
 }
@@ -78,7 +78,7 @@ TEST_F(CliTest, GenIsDeterministicAndSolvable) {
   ASSERT_EQ(mawpf_cli({"gen", "-m", big, "-N", "5", "--seed", "4", "-o", a}).code, 0);
   ASSERT_EQ(mawpf_cli({"gen", "-m", big, "-N", "5", "--seed", "4", "-o", b}).code, 0);
   EXPECT_EQ(read_file_text(a), read_file_text(b));
-  const Run solve = mawpf_cli({"solve", "-m", big, "-i", a, "-N", "5", "--solver", "pp", "-o", result});
+  const CliRun solve = mawpf_cli({"solve", "-m", big, "-i", a, "-N", "5", "--solver", "pp", "-o", result});
   EXPECT_EQ(solve.code, 0) << solve.err;
   EXPECT_EQ(mawpf_cli({"validate", "-m", big, result, "-i", a}).code, 0);
 }
@@ -90,12 +90,13 @@ TEST_F(CliTest, BadInputGetsExitCodeTwoAndOneLine) {
   };
   // Malformed map, truncated map, binary map.
   expect_bad_input(mawpf_cli({"solve", "-m", dir.file("bad.map", "type octile\nheight 3\nwidth 6\nmap\n......\n"), "-i",
-                              scen, "-N", "1"}),
+                              scen, "-N", "1", "--solver", "pp"}),
                    {"bad.map:6", "map ends after 1 of 3 rows"});
   expect_bad_input(mawpf_cli({"solve", "-m", dir.file("bin.map", std::string("\x7f" "ELF\0\0\x01", 7)), "-i", scen,
-                              "-N", "1"}),
+                              "-N", "1", "--solver", "pp"}),
                    {"bin.map:1"});
-  expect_bad_input(mawpf_cli({"solve", "-m", dir.path("missing.map"), "-i", scen, "-N", "1"}), {"missing.map", "cannot open"});
+  expect_bad_input(mawpf_cli({"solve", "-m", dir.path("missing.map"), "-i", scen, "-N", "1", "--solver", "pp"}),
+                   {"missing.map", "cannot open"});
   // Malformed, truncated and binary scenarios.
   expect_bad_input(solve_with(head + "0\tm.map\t6\t3\t0\t0\t5\n", "1"), {"x.scen:2", "expected 9 or 11"});
   expect_bad_input(solve_with(kScen.substr(0, kScen.size() - 20), "2"), {"x.scen:3"});
@@ -114,10 +115,11 @@ TEST_F(CliTest, BadInputGetsExitCodeTwoAndOneLine) {
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "magic"}), {"unknown solver"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pp", "--horizon", "5"}),
                    {"--horizon does not apply"});
-  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--vmax", "0"}), {"--vmax"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pp", "--vmax", "0"}),
+                   {"--vmax"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--follower", "sometimes"}), {"follower"});
-  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen}), {"-N"});
-  expect_bad_input(mawpf_cli({"frobnicate"}), {"frobnicate"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen}), {"--agents is required"});
+  expect_bad_input(mawpf_cli({"frobnicate"}), {"unknown command 'frobnicate'"});
 }
 
 TEST_F(CliTest, ValidateRejectsUnreadableResults) {
