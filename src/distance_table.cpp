@@ -13,18 +13,27 @@ void DistanceTable::expand_one() {
   const std::uint32_t current = frontier_.front();
   frontier_.pop_front();
   const auto next_dist = static_cast<std::uint16_t>(dist_[current] + 1);
-  model_->for_each_predecessor(model_->state_at(current), [&](const AgentState& prev) {
-    const std::uint32_t p = model_->index(prev);
-    if (dist_[p] != kUnreachable) return;
-    dist_[p] = next_dist;
-    frontier_.push_back(p);
-  });
+  // The hot loop of every table: predecessors straight from the dense index,
+  // without building AgentStates (same transitions as for_each_predecessor).
+  const int per_cell = model_->states_per_cell();
+  const int cell = model_->cell_of_index(current);
+  for (const Primitive& p : model_->reverse_primitives_of_local(static_cast<int>(current % per_cell))) {
+    int from_cell = cell;
+    if (p.move > 0) {
+      if (model_->free_run(cell, (p.direction + 2) & 3) < p.move) continue;
+      from_cell -= p.move * model_->delta(p.direction);
+    }
+    const std::uint32_t prev = static_cast<std::uint32_t>(model_->passable_index(from_cell)) * per_cell + p.local;
+    if (dist_[prev] != kUnreachable) continue;
+    dist_[prev] = next_dist;
+    frontier_.push_back(prev);
+  }
   if (frontier_.empty()) frontier_.shrink_to_fit();
 }
 
 std::uint16_t DistanceTable::get_index(std::uint32_t index) {
   // Distances are final once assigned (BFS layers), so stop as soon as set.
-  while (dist_[index] == kUnreachable && !frontier_.empty()) expand_one();
+  while (dist_[index] == kUnreachable && !is_complete()) expand_one();
   return dist_[index];
 }
 
@@ -34,7 +43,7 @@ std::uint16_t DistanceTable::get(const AgentState& s) {
 }
 
 void DistanceTable::complete() {
-  while (!frontier_.empty()) expand_one();
+  while (!is_complete()) expand_one();
 }
 
 std::size_t DistanceTable::bytes() const {

@@ -55,7 +55,8 @@ void MotionModel::build_primitives() {
         for (int nv : speeds) {
           if (nv > 0 && !cardinal) continue;
           const Primitive p{static_cast<std::uint8_t>(nh), static_cast<std::uint8_t>(nv),
-                            static_cast<std::uint8_t>(moved)};
+                            static_cast<std::uint8_t>(moved), static_cast<std::uint8_t>(local_index(nh, nv)),
+                            static_cast<std::uint8_t>(params_.direction(h))};
           const bool duplicate = std::any_of(out.begin(), out.end(), [&](const Primitive& q) {
             return q.heading == p.heading && q.speed == p.speed && q.move == p.move;
           });
@@ -64,8 +65,16 @@ void MotionModel::build_primitives() {
       }
       for (const Primitive& p : out) {
         reverse_[slot(p.heading, p.speed)].push_back(
-            Primitive{static_cast<std::uint8_t>(h), static_cast<std::uint8_t>(v), p.move});
+            Primitive{static_cast<std::uint8_t>(h), static_cast<std::uint8_t>(v), p.move,
+                      static_cast<std::uint8_t>(local_index(h, v)), p.direction});
       }
+    }
+  }
+  reverse_by_local_.assign(states_per_cell_, {});
+  for (int h = 0; h < headings; ++h) {
+    for (int v = 0; v <= vmax; ++v) {
+      if (v > 0 && !is_cardinal(h)) continue;
+      reverse_by_local_[local_index(h, v)] = reverse_[slot(h, v)];
     }
   }
 }

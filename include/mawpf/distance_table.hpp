@@ -39,6 +39,9 @@ class DistanceTable {
   const MotionModel* model_;
   AgentState goal_;
   std::vector<std::uint16_t> dist_;
+  // A deque frees its blocks as they drain, so the queue stays the size of
+  // the BFS frontier, not of the table (a vector with a head index measured
+  // no faster under callgrind).
   std::deque<std::uint32_t> frontier_;
 };
 

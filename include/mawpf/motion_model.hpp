@@ -17,6 +17,8 @@ struct Primitive {
   std::uint8_t heading;
   std::uint8_t speed;
   std::uint8_t move;
+  std::uint8_t local;      // local slot of (heading, speed), see MotionModel::index
+  std::uint8_t direction;  // cardinal direction of the move (of the origin heading)
 };
 
 class MotionModel {
@@ -54,6 +56,12 @@ class MotionModel {
   std::span<const Primitive> reverse_primitives(int heading, int speed) const {
     return reverse_[slot(heading, speed)];
   }
+  // The same reverse primitives, addressed by the local slot of the target.
+  std::span<const Primitive> reverse_primitives_of_local(int local) const { return reverse_by_local_[local]; }
+
+  // Raw access for tight loops over dense indices (distance tables).
+  int cell_of_index(std::uint32_t index) const { return passable_cells_[index / states_per_cell_]; }
+  int passable_index(int cell) const { return passable_index_[cell]; }
 
   // Cells advanced one unit along cardinal direction d (0=E,1=N,2=W,3=S).
   int delta(int direction) const { return delta_[direction]; }
@@ -124,6 +132,7 @@ class MotionModel {
   std::vector<std::uint8_t> run_;             // cell*4+dir -> free cells ahead (<= Vmax)
   std::vector<std::vector<Primitive>> forward_;
   std::vector<std::vector<Primitive>> reverse_;
+  std::vector<std::vector<Primitive>> reverse_by_local_;
 };
 
 }  // namespace mawpf
