@@ -1,5 +1,8 @@
 #include "mawpf/distance_table.hpp"
 
+#include <atomic>
+#include <thread>
+
 namespace mawpf {
 
 DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal)
@@ -68,6 +71,19 @@ long long DistanceTables::lower_bound() {
   long long sum = 0;
   for (int d : start_distances()) sum += d;
   return sum;
+}
+
+void DistanceTables::warm_up(int threads, const Deadline& deadline) {
+  for (int i = 0; i < instance_->num_agents(); ++i) agent(i);
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < instance_->num_agents() && !deadline.expired(); i = next++) {
+      tables_[i]->get(instance_->starts[i]);
+    }
+  };
+  std::vector<std::jthread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
 }
 
 std::size_t DistanceTables::bytes() const {

@@ -5,6 +5,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "mawpf/scenario.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {
@@ -82,6 +83,15 @@ TEST(DistanceTable, TablesPerAgentGiveTheLowerBound) {
   DistanceTables tables(instance);
   EXPECT_EQ(tables.start_distances(), (std::vector<int>{2, 2}));
   EXPECT_EQ(tables.lower_bound(), 4);
+}
+
+TEST(DistanceTable, WarmUpOnTwoThreadsGivesTheSameDistances) {
+  auto grid = testing::shared_map("random-32-32-20");
+  const Instance instance = generate_instance(grid, 40, ModelParams{}, 5);
+  DistanceTables sequential(instance), parallel(instance);
+  parallel.warm_up(2, Deadline(60'000));
+  EXPECT_EQ(parallel.start_distances(), sequential.start_distances());
+  EXPECT_GT(parallel.lower_bound(), 0);
 }
 
 }  // namespace

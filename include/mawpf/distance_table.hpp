@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "mawpf/deadline.hpp"
 #include "mawpf/instance.hpp"
 #include "mawpf/motion_model.hpp"
 
@@ -54,6 +55,10 @@ class DistanceTables {
   // c*_i for every agent (from its start); kUnreachable entries mean no path.
   std::vector<int> start_distances();
   long long lower_bound();  // LB = sum of c*_i
+  // Creates every agent's table and runs each search until its start state is
+  // labelled, on `threads` threads (tables are independent, so this is the one
+  // place where they are built concurrently). Stops early past the deadline.
+  void warm_up(int threads, const Deadline& deadline);
   std::size_t bytes() const;
 
  private:
