@@ -32,6 +32,38 @@ ValidationReport validate_plan(const Instance& instance, const std::vector<Confi
 
 // Checks a result file: everything above for solved results, plus the
 // reported soc and makespan, agents count, and (for solved=0) no plan.
+// It also requires the result's model (vmax, trot, follower), starts and
+// goals to match the instance ("wrong-params", "wrong-start", "wrong-goal").
 ValidationReport validate_result(const Instance& instance, const ResultFile& result);
+
+// The single-agent rules behind validate_plan, exposed so that they can be
+// tested on their own. Each returns the fault (rule id, words, cell) or
+// nothing. They never consult the solvers' primitive tables: the rules are
+// re-derived from SPEC sections 2 and 3.
+namespace validation {
+
+struct Fault {
+  std::string rule;    // rule id as in Violation::rule
+  std::string detail;  // words that explain it, without the step/agent prefix
+  int cell = -1;       // cell involved, -1 when none (off-map)
+};
+
+// "(x,y)", or "off-map" for cell -1 (how parse_result encodes it).
+std::string cell_text(int cell, const Grid& grid);
+// "(x,y,theta,v)" that also prints out-of-model values readably.
+std::string state_text(const AgentState& s, const Grid& grid, int trot);
+
+// Cell passable, heading < 4*Trot, speed <= Vmax ("invalid-state").
+std::optional<Fault> check_state_range(const MotionModel& model, const AgentState& s);
+// The range checks plus "v > 0 only on a cardinal heading".
+std::optional<Fault> check_state(const MotionModel& model, const AgentState& s);
+// One step of SPEC 3 (movement, then speed change on the new heading).
+// Expects `from` valid and `to` in range. Swept cells are not checked here.
+std::optional<Fault> check_step(const MotionModel& model, const AgentState& from, const AgentState& to);
+// Every swept cell of a legal step passable ("blocked-swept-cell").
+std::optional<Fault> check_swept_cells(const MotionModel& model, const AgentState& from,
+                                       const AgentState& to);
+
+}  // namespace validation
 
 }  // namespace mawpf
