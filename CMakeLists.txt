@@ -47,6 +47,7 @@ if(MAWPF_BUILD_TESTS)
   add_dependencies(mawpf_tests mawpf)
   gtest_discover_tests(mawpf_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "MAWPF_MAPS=${CMAKE_SOURCE_DIR}/../shared/maps")
+  add_test(NAME bench_harness COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/bench_harness_test.py --mawpf $<TARGET_FILE:mawpf>)
 endif()
 
 if(MAWPF_BUILD_BENCH)

@@ -6,5 +6,6 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
-  build-essential cmake libcli11-dev libgtest-dev libbenchmark-dev python3 >/dev/null
+  build-essential cmake libcli11-dev libgtest-dev libbenchmark-dev python3 \
+  python3-matplotlib parallel >/dev/null
 echo "install-deps: done"

@@ -1,0 +1,1 @@
+"""The mawpf benchmark harness: suite files, running, results files (docs/benchmarking.md)."""
