@@ -4,6 +4,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "mawpf/lacam.hpp"
+#include "mawpf/pibt.hpp"
 #include "mawpf/pp.hpp"
 
 namespace mawpf {
@@ -46,6 +48,8 @@ namespace {
 // The registry: one line per solver of this build.
 const std::map<std::string, SolverFn>& registry() {
   static const std::map<std::string, SolverFn> solvers = {
+      {"lacam", lacam::solve},
+      {"pibt", pibt::solve},
       {"pp", pp::solve},
   };
   return solvers;

@@ -1,0 +1,128 @@
+#include "mawpf/lacam.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
+
+#include "mawpf/pibt.hpp"
+#include "mawpf/scenario.hpp"
+#include "mawpf/validator.hpp"
+#include "test_util.hpp"
+
+namespace mawpf {
+namespace {
+
+using testing::at;
+using testing::inline_map;
+using testing::shared_map;
+
+constexpr int kEast = 0, kWest = 4;  // heading indices at Trot = 2
+
+ModelParams model(FollowerMode mode = FollowerMode::kForbid) {
+  ModelParams p;
+  p.follower = mode;
+  return p;
+}
+
+SolveOptions options(std::uint64_t seed, double limit_ms = 30000) {
+  SolveOptions o;
+  o.deadline = Deadline(limit_ms);
+  o.seed = seed;
+  return o;
+}
+
+void expect_valid(const Instance& instance, const Result& result) {
+  ASSERT_EQ(result.status, SolveStatus::kSolved);
+  const ValidationReport report = validate_plan(instance, result.plan);
+  EXPECT_TRUE(report.valid()) << report.violation->message;
+}
+
+// Two agents swap ends of a corridor; the only passing place is a one-cell
+// pocket below the middle of the corridor.
+Instance pocket_instance(FollowerMode mode = FollowerMode::kForbid) {
+  auto grid = inline_map(".......\n@@@.@@@");
+  return make_instance(grid, model(mode), {at(*grid, 0, 0, kEast), at(*grid, 6, 0, kWest)},
+                       {at(*grid, 6, 0, kEast), at(*grid, 0, 0, kWest)});
+}
+
+// Two agents that must swap in a 1x3 corridor: no solution exists.
+Instance corridor_swap_instance() {
+  auto grid = inline_map("...");
+  return make_instance(grid, model(), {at(*grid, 0, 0, kEast), at(*grid, 2, 0, kWest)},
+                       {at(*grid, 2, 0, kEast), at(*grid, 0, 0, kWest)});
+}
+
+TEST(Lacam, SolvesSharedMapsInBothFollowerModes) {
+  const std::vector<std::pair<std::string, int>> cases = {{"empty-32-32", 60},
+                                                          {"random-32-32-20", 50},
+                                                          {"maze-32-32-4", 10},
+                                                          {"room-32-32-4", 30},
+                                                          {"warehouse-10-20-10-2-1", 60}};
+  for (FollowerMode mode : {FollowerMode::kForbid, FollowerMode::kAllow}) {
+    for (const auto& [map, n] : cases) {
+      SCOPED_TRACE(map + " follower=" + to_string(mode));
+      Instance instance = generate_instance(shared_map(map), n, model(mode), 3);
+      const Result r = lacam::solve(instance, options(3));
+      expect_valid(instance, r);
+      for (const char* key : {"hl_nodes", "ll_nodes", "generator_calls", "generator_failures"}) {
+        EXPECT_NE(r.stats.find(key), nullptr) << key;
+      }
+    }
+  }
+}
+
+TEST(Lacam, SolvesThePocketSwapThatGreedyPibtCannot) {
+  for (FollowerMode mode : {FollowerMode::kForbid, FollowerMode::kAllow}) {
+    SCOPED_TRACE(to_string(mode));
+    const Instance instance = pocket_instance(mode);
+    const Result greedy = pibt::solve(instance, options(0, 500));
+    EXPECT_NE(greedy.status, SolveStatus::kSolved);
+    expect_valid(instance, lacam::solve(instance, options(0)));
+  }
+}
+
+TEST(Lacam, ProvesTheCorridorSwapUnsolvable) {
+  const Instance instance = corridor_swap_instance();
+  const Result r = lacam::solve(instance, options(0));
+  EXPECT_EQ(r.status, SolveStatus::kUnsolvable);
+  EXPECT_TRUE(r.plan.empty());
+  SolveOptions macro = options(0);
+  macro.params.lacam.macro = true;
+  EXPECT_EQ(lacam::solve(instance, macro).status, SolveStatus::kUnsolvable);
+}
+
+TEST(Lacam, MacroModeSolvesThePocketSwap) {
+  const Instance instance = pocket_instance();
+  SolveOptions o = options(1);
+  o.params.lacam.macro = true;
+  expect_valid(instance, lacam::solve(instance, o));
+}
+
+TEST(Lacam, SameSeedSamePlan) {
+  Instance instance = generate_instance(shared_map("random-32-32-20"), 60, model(), 8);
+  const Result a = lacam::solve(instance, options(4));
+  const Result b = lacam::solve(instance, options(4));
+  ASSERT_EQ(a.status, SolveStatus::kSolved);
+  EXPECT_EQ(a.plan, b.plan);
+  EXPECT_EQ(*a.stats.find("hl_nodes"), *b.stats.find("hl_nodes"));
+}
+
+TEST(Lacam, SolvesRandom64With150Agents) {
+  Instance instance = generate_instance(shared_map("random-64-64-20"), 150, model(), 11);
+  expect_valid(instance, lacam::solve(instance, options(11, 60000)));
+}
+
+TEST(Lacam, HonoursTheDeadline) {
+  Instance instance = generate_instance(shared_map("random-64-64-20"), 400, model(), 12);
+  const Deadline probe;
+  const Result r = lacam::solve(instance, options(12, 50));
+  if (r.status != SolveStatus::kSolved) {
+    EXPECT_EQ(r.status, SolveStatus::kTimeout);
+    EXPECT_TRUE(r.plan.empty());
+  }
+  EXPECT_LT(probe.elapsed_ms(), 1000);
+}
+
+}  // namespace
+}  // namespace mawpf

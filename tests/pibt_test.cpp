@@ -1,0 +1,256 @@
+#include "mawpf/pibt.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "mawpf/horizon_paths.hpp"
+#include "mawpf/horizon_reservation.hpp"
+#include "mawpf/scenario.hpp"
+#include "mawpf/validator.hpp"
+#include "test_util.hpp"
+
+namespace mawpf {
+namespace {
+
+using testing::at;
+using testing::inline_map;
+using testing::shared_map;
+
+ModelParams model(FollowerMode mode = FollowerMode::kForbid) {
+  ModelParams p;
+  p.follower = mode;
+  return p;
+}
+
+SolveOptions options(std::uint64_t seed, double limit_ms = 20000) {
+  SolveOptions o;
+  o.deadline = Deadline(limit_ms);
+  o.seed = seed;
+  return o;
+}
+
+void expect_valid(const Instance& instance, const Result& result) {
+  ASSERT_EQ(result.status, SolveStatus::kSolved);
+  const ValidationReport report = validate_plan(instance, result.plan);
+  EXPECT_TRUE(report.valid()) << report.violation->message;
+}
+
+// Independent pairwise check of one step (SPEC 4) with MotionModel::swept_cells.
+bool step_collides(const MotionModel& m, const AgentState& fa, const AgentState& ta, const AgentState& fb,
+                   const AgentState& tb) {
+  const auto sa = m.swept_cells(fa.cell, ta.cell), sb = m.swept_cells(fb.cell, tb.cell);
+  if (m.params().follower == FollowerMode::kForbid) {
+    for (int c : sa) {
+      if (std::find(sb.begin(), sb.end(), c) != sb.end()) return true;
+    }
+    return false;
+  }
+  auto entered = [](const std::vector<int>& swept, int from, int to) {
+    if (from == to) return std::set<int>{from};
+    std::set<int> e(swept.begin(), swept.end());
+    e.erase(from);
+    return e;
+  };
+  const auto ea = entered(sa, fa.cell, ta.cell), eb = entered(sb, fb.cell, tb.cell);
+  for (int c : ea) {
+    if (eb.count(c)) return true;
+  }
+  return ea.count(fb.cell) && eb.count(fa.cell);
+}
+
+TEST(PibtHorizonPaths, CandidatesAreLegalAndPrunedByEnds) {
+  auto grid = inline_map("......\n......\n......\n......");
+  MotionModel m(*grid, model());
+  const AgentState start = at(*grid, 2, 1, 0, 0);
+  HorizonPaths pruned(m, 4, true), all(m, 4, false);
+  const CandidateSet& p = pruned.get(start);
+  const CandidateSet& a = all.get(start);
+  ASSERT_GT(p.size(), 0u);
+  EXPECT_LT(p.size(), a.size());
+  std::set<std::pair<AgentState, AgentState>> ends;
+  std::vector<AgentState> path(4);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    p.path(k, path);
+    AgentState prev = start;
+    int moves = 0;
+    for (const AgentState& s : path) {
+      const auto succ = m.successors(prev);
+      ASSERT_NE(std::find(succ.begin(), succ.end(), s), succ.end());
+      moves += s != prev;
+      prev = s;
+    }
+    EXPECT_EQ(moves, p.moves[k]);
+    EXPECT_EQ(p.first(k), path.front());
+    EXPECT_TRUE(m.stop_path_is_free(path.back()));
+    EXPECT_TRUE(ends.insert({path.front(), path.back()}).second) << "duplicate (first, last)";
+  }
+  // Every (first, last) pair of the full enumeration survives with its fewest moves.
+  std::map<std::pair<AgentState, AgentState>, int> best;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    a.path(k, path);
+    auto key = std::pair{path.front(), path.back()};
+    auto it = best.find(key);
+    if (it == best.end() || it->second > a.moves[k]) best[key] = a.moves[k];
+  }
+  EXPECT_EQ(best.size(), p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    p.path(k, path);
+    EXPECT_EQ(best[std::pair(path.front(), path.back())], p.moves[k]);
+  }
+}
+
+TEST(PibtHorizonPaths, StopPathIsPaddedWithStays) {
+  auto grid = inline_map("......");
+  MotionModel m(*grid, model());
+  HorizonPaths paths(m, 4, true);
+  std::vector<AgentState> out(4);
+  paths.stop_path(at(*grid, 0, 0, 0, 2), out);
+  EXPECT_EQ(out[0], at(*grid, 2, 0, 0, 1));
+  EXPECT_EQ(out[1], at(*grid, 3, 0, 0, 0));
+  EXPECT_EQ(out[2], out[1]);
+  EXPECT_EQ(out[3], out[1]);
+}
+
+TEST(PibtHorizonReservation, ForbidDetectsFollowingAndUndoRestores) {
+  auto grid = inline_map("......");
+  MotionModel m(*grid, model());
+  HorizonReservation r(m, 2);
+  // Agent 0 leaves cell 1 eastwards at speed 1; agent 1 enters cell 1 in step 0.
+  const AgentState a0 = at(*grid, 1, 0, 0, 1);
+  const std::vector<AgentState> p0 = {at(*grid, 2, 0, 0, 0), at(*grid, 2, 0, 0, 0)};
+  const AgentState a1 = at(*grid, 0, 0, 0, 1);
+  const std::vector<AgentState> p1 = {at(*grid, 1, 0, 0, 0), at(*grid, 1, 0, 0, 0)};
+  const std::size_t mark = r.mark();
+  r.reserve(0, a0, p0);
+  EXPECT_TRUE(r.collides(a1, p1));
+  r.undo(mark);
+  EXPECT_FALSE(r.collides(a1, p1));
+}
+
+TEST(PibtHorizonReservation, AllowPermitsFollowingButNotSwapping) {
+  auto grid = inline_map("......");
+  MotionModel m(*grid, model(FollowerMode::kAllow));
+  HorizonReservation r(m, 1);
+  r.reserve(0, at(*grid, 1, 0, 0, 1), std::vector<AgentState>{at(*grid, 2, 0, 0, 1)});
+  EXPECT_FALSE(r.collides(at(*grid, 0, 0, 0, 1), std::vector<AgentState>{at(*grid, 1, 0, 0, 1)}));
+  // Entering the cell that agent 0 enters is a collision.
+  EXPECT_TRUE(r.collides(at(*grid, 3, 0, 4, 1), std::vector<AgentState>{at(*grid, 2, 0, 4, 1)}));
+  r.clear();
+  // Swap: 1 -> 2 and 2 -> 1.
+  r.reserve(0, at(*grid, 1, 0, 0, 1), std::vector<AgentState>{at(*grid, 2, 0, 0, 1)});
+  EXPECT_TRUE(r.collides(at(*grid, 2, 0, 4, 1), std::vector<AgentState>{at(*grid, 1, 0, 4, 1)}));
+}
+
+// The L configurations of one generator call are legal and collision-free.
+void check_generator_output(FollowerMode mode, bool prune, int horizon) {
+  auto grid = shared_map("random-32-32-20");
+  Instance instance = generate_instance(grid, 60, model(mode), 7);
+  DistanceTables dist(instance);
+  PibtParams params;
+  params.prune = prune;
+  params.horizon = horizon;
+  pibt::Generator gen(instance, dist, params, 1);
+  const MotionModel& m = *instance.model;
+  std::vector<float> priorities = pibt::initial_priorities(instance, dist);
+  Config q = instance.starts;
+  std::vector<Config> out;
+  for (int step = 0; step < 30; ++step) {
+    ASSERT_TRUE(gen.generate(q, pibt::priority_order(priorities), {}, out, Deadline()));
+    ASSERT_EQ(out.size(), static_cast<std::size_t>(horizon));
+    Config prev = q;
+    for (const Config& next : out) {
+      for (int i = 0; i < instance.num_agents(); ++i) {
+        const auto succ = m.successors(prev[i]);
+        ASSERT_NE(std::find(succ.begin(), succ.end(), next[i]), succ.end()) << "agent " << i;
+        for (int j = i + 1; j < instance.num_agents(); ++j) {
+          ASSERT_FALSE(step_collides(m, prev[i], next[i], prev[j], next[j])) << i << " vs " << j;
+        }
+      }
+      prev = next;
+    }
+    q = out[0];
+    pibt::update_priorities(q, instance.goals, priorities);
+  }
+}
+
+TEST(PibtGenerator, OutputIsCollisionFreeForbid) { check_generator_output(FollowerMode::kForbid, true, 6); }
+TEST(PibtGenerator, OutputIsCollisionFreeAllow) { check_generator_output(FollowerMode::kAllow, true, 6); }
+TEST(PibtGenerator, OutputIsCollisionFreeWithoutPruning) { check_generator_output(FollowerMode::kForbid, false, 4); }
+
+TEST(PibtGenerator, ConstraintFixesFirstState) {
+  auto grid = inline_map(".....\n.....");
+  Instance instance = make_instance(grid, model(), {at(*grid, 0, 0, 0), at(*grid, 4, 1, 4)},
+                                    {at(*grid, 4, 0, 0), at(*grid, 0, 1, 4)});
+  DistanceTables dist(instance);
+  pibt::Generator gen(instance, dist, PibtParams{}, 3);
+  std::vector<Config> out;
+  const pibt::Constraint c{0, at(*grid, 0, 0, 1)};  // rotate instead of accelerating
+  ASSERT_TRUE(gen.generate(instance.starts, std::vector<int>{0, 1}, std::span(&c, 1), out, Deadline()));
+  EXPECT_EQ(out[0][0], c.first);
+  // A first state that is no successor cannot be satisfied.
+  const pibt::Constraint bad{0, at(*grid, 2, 0, 0)};
+  EXPECT_FALSE(gen.generate(instance.starts, std::vector<int>{0, 1}, std::span(&bad, 1), out, Deadline()));
+}
+
+TEST(Pibt, SolvesSharedMapsInBothFollowerModes) {
+  const std::vector<std::pair<std::string, int>> cases = {
+      {"empty-32-32", 40}, {"random-32-32-20", 30}, {"room-32-32-4", 15}, {"warehouse-10-20-10-2-2", 40}};
+  for (FollowerMode mode : {FollowerMode::kForbid, FollowerMode::kAllow}) {
+    for (const auto& [map, n] : cases) {
+      SCOPED_TRACE(map + " follower=" + to_string(mode));
+      Instance instance = generate_instance(shared_map(map), n, model(mode), 1);
+      expect_valid(instance, pibt::solve(instance, options(1)));
+    }
+  }
+}
+
+TEST(Pibt, ClassicVariantSolvesAnEasyInstance) {
+  Instance instance = generate_instance(shared_map("empty-32-32"), 3, model(), 2);
+  SolveOptions o = options(2);
+  o.params.pibt.variant = PibtVariant::kClassic;
+  const Result r = pibt::solve(instance, o);
+  expect_valid(instance, r);
+  EXPECT_EQ(*r.stats.find("horizon"), "1");
+}
+
+TEST(Pibt, OptionsWithoutPruningOrDivisionSortStillSolve) {
+  Instance instance = generate_instance(shared_map("random-32-32-20"), 20, model(), 4);
+  SolveOptions o = options(4);
+  o.params.pibt.prune = false;
+  o.params.pibt.division_sort = false;
+  o.params.pibt.horizon = 4;
+  expect_valid(instance, pibt::solve(instance, o));
+}
+
+TEST(Pibt, SameSeedSamePlan) {
+  Instance instance = generate_instance(shared_map("random-32-32-20"), 30, model(), 5);
+  const Result a = pibt::solve(instance, options(9));
+  const Result b = pibt::solve(instance, options(9));
+  ASSERT_EQ(a.status, SolveStatus::kSolved);
+  EXPECT_EQ(a.plan, b.plan);
+}
+
+TEST(Pibt, StartEqualsGoalGivesOneConfiguration) {
+  auto grid = inline_map("...");
+  Instance instance = make_instance(grid, model(), {at(*grid, 0, 0)}, {at(*grid, 0, 0)});
+  const Result r = pibt::solve(instance, options(0));
+  ASSERT_EQ(r.status, SolveStatus::kSolved);
+  EXPECT_EQ(r.plan.size(), 1u);
+}
+
+TEST(Pibt, TimesOutOnTheDeadline) {
+  auto grid = inline_map("...");
+  // Two agents that must swap in a 1x3 corridor: PIBT never gets there.
+  Instance instance = make_instance(grid, model(), {at(*grid, 0, 0), at(*grid, 2, 0, 4)},
+                                    {at(*grid, 2, 0), at(*grid, 0, 0, 4)});
+  const Result r = pibt::solve(instance, options(0, 200));
+  EXPECT_NE(r.status, SolveStatus::kSolved);
+  EXPECT_TRUE(r.plan.empty());
+}
+
+}  // namespace
+}  // namespace mawpf
