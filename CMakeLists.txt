@@ -21,13 +21,27 @@ endif()
 
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # One library holds everything; apps/ is a thin main. Sources are globbed so
 # that a new module is one new .cpp/.hpp pair and one test file beside it.
 file(GLOB MAWPF_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(mawpf_lib STATIC ${MAWPF_SOURCES})
 target_include_directories(mawpf_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(mawpf_lib PUBLIC CLI11::CLI11 Threads::Threads)
+target_link_libraries(mawpf_lib PUBLIC CLI11::CLI11 Threads::Threads nlohmann_json::nlohmann_json)
+
+# The plan viewer's HTML/CSS/JS (viewer/) is compiled into the library as raw
+# string literals (mawpf::viewer_assets), regenerated whenever a file changes.
+set(MAWPF_VIEWER_FILES ${CMAKE_SOURCE_DIR}/viewer/index.html ${CMAKE_SOURCE_DIR}/viewer/viewer.css
+  ${CMAKE_SOURCE_DIR}/viewer/viewer.js)
+set(MAWPF_VIEWER_CPP ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp)
+add_custom_command(OUTPUT ${MAWPF_VIEWER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DVIEWER_DIR=${CMAKE_SOURCE_DIR}/viewer -DOUTPUT=${MAWPF_VIEWER_CPP}
+    -P ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
+  DEPENDS ${MAWPF_VIEWER_FILES} ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
+  COMMENT "Embedding the plan viewer (viewer/) into the binary")
+target_sources(mawpf_lib PRIVATE ${MAWPF_VIEWER_CPP})
+set_source_files_properties(${MAWPF_VIEWER_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 set_target_properties(mawpf_lib PROPERTIES OUTPUT_NAME mawpf)
 
 add_executable(mawpf apps/main.cpp)
@@ -48,6 +62,20 @@ if(MAWPF_BUILD_TESTS)
   gtest_discover_tests(mawpf_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "MAWPF_MAPS=${CMAKE_SOURCE_DIR}/../shared/maps")
   add_test(NAME bench_harness COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/bench_harness_test.py --mawpf $<TARGET_FILE:mawpf>)
+
+  # The viewer in real headless Chromium (tests/viewer/): registered when node,
+  # npm and Debian's /usr/bin/chromium are there (scripts/install-deps.sh
+  # installs them). Its npm packages go into the build dir (npm ci, lockfile).
+  find_program(MAWPF_NODE node)
+  find_program(MAWPF_NPM npm)
+  if(MAWPF_NODE AND MAWPF_NPM AND EXISTS /usr/bin/chromium)
+    add_test(NAME viewer_browser
+      COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viewer/run.sh $<TARGET_FILE:mawpf> ${CMAKE_BINARY_DIR}/viewer-test)
+    set_tests_properties(viewer_browser PROPERTIES TIMEOUT 600
+      ENVIRONMENT "MAWPF_MAPS=${CMAKE_SOURCE_DIR}/../shared/maps")
+  else()
+    message(WARNING "node, npm or /usr/bin/chromium missing: the viewer's browser test is not registered")
+  endif()
 endif()
 
 if(MAWPF_BUILD_BENCH)

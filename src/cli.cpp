@@ -16,12 +16,16 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App* gen = app.add_subcommand("gen", "generate a random instance (scenario file)");
   CLI::App* solve = app.add_subcommand("solve", "solve an instance and write a result file");
   CLI::App* validate = app.add_subcommand("validate", "check a result file against the model");
+  CLI::App* view = app.add_subcommand("view", "write a self-contained HTML viewer of a result file");
+  CLI::App* exporter = app.add_subcommand("export", "export a plan as JSON or for mapf-visualizer");
   const Action gen_action = add_gen(*gen);
   const Action solve_action = add_solve(*solve);
   const Action validate_action = add_validate(*validate);
+  const Action view_action = add_view(*view);
+  const Action export_action = add_export(*exporter);
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "gen" && std::string(argv[1]) != "solve" &&
-      std::string(argv[1]) != "validate") {
-    err << "error: unknown command '" << argv[1] << "' (commands: gen, solve, validate)\n";
+      std::string(argv[1]) != "validate" && std::string(argv[1]) != "view" && std::string(argv[1]) != "export") {
+    err << "error: unknown command '" << argv[1] << "' (commands: gen, solve, validate, view, export)\n";
     return 2;
   }
   try {
@@ -37,6 +41,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   try {
     if (gen->parsed()) return gen_action(streams);
     if (solve->parsed()) return solve_action(streams);
+    if (view->parsed()) return view_action(streams);
+    if (exporter->parsed()) return export_action(streams);
     return validate_action(streams);
   } catch (const InputError& e) {
     err << "error: " << e.what() << "\n";

@@ -24,5 +24,7 @@ using Action = std::function<int(Streams)>;
 Action add_gen(CLI::App& app);
 Action add_solve(CLI::App& app);
 Action add_validate(CLI::App& app);
+Action add_view(CLI::App& app);
+Action add_export(CLI::App& app);
 
 }  // namespace mawpf::cli
