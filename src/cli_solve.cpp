@@ -52,6 +52,18 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        pibt_like);
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
        {"lacam"});
+  bind(app.add_option("--neighborhood", f.params.lns2.neighborhood,
+                      "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
+           ->capture_default_str()
+           ->check(CLI::IsMember({"adaptive", "collision", "randomwalk", "random"})),
+       {"lns2"});
+  bind(app.add_option("--neighbor-size", f.params.lns2.neighbor_size, "lns2: agents replanned per iteration")
+           ->capture_default_str()
+           ->check(CLI::Range(1, 1 << 20)),
+       {"lns2"});
+  bind(app.add_flag("--refine", f.params.lns2.refine,
+                    "lns2: after the first solution, improve sum-of-costs until the time limit"),
+       {"lns2"});
 }
 
 void check_solver_flags(const SolveFlags& f) {

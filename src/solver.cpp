@@ -6,6 +6,7 @@
 
 #include "mawpf/lacam.hpp"
 #include "mawpf/pibt.hpp"
+#include "mawpf/lns2.hpp"
 #include "mawpf/pp.hpp"
 
 namespace mawpf {
@@ -50,6 +51,7 @@ const std::map<std::string, SolverFn>& registry() {
   static const std::map<std::string, SolverFn> solvers = {
       {"lacam", lacam::solve},
       {"pibt", pibt::solve},
+      {"lns2", lns2::solve},
       {"pp", pp::solve},
   };
   return solvers;

@@ -28,9 +28,25 @@ struct LacamParams {
 };
 
 struct Lns2Params {
+  // Destroy heuristic of the repair phase: adaptive | collision | randomwalk | random.
   std::string neighborhood = "adaptive";
-  int neighbor_size = 8;
+  int neighbor_size = 8;  // N: agents replanned per iteration
+  // After the first collision-free plan, keep improving SoC until the deadline.
   bool refine = false;
+  // Destroy-repair (and refine) iterations in total; 0: until the deadline.
+  // Not a CLI flag: it makes anytime runs reproducible in tests.
+  int max_iterations = 0;
+  // Soft A* arrival bound (a cap on the search horizon): a replanned path
+  // reaches the goal by max(c*_i + horizon_slack, previous length +
+  // horizon_growth), so the previous path always fits and the bound can grow
+  // where agents need to wait longer; horizon_slack < 0: no bound.
+  int horizon_slack = 24;
+  int horizon_growth = 8;
+  // Slack of the initial soft PP (no previous path yet; smaller, as it plans
+  // every agent); < 0: horizon_slack.
+  int initial_slack = 16;
+  double reaction_factor = 0.01;  // adaptive weights (LNS2): w <- r * gain / N + (1 - r) * w
+  double decay_factor = 0.01;     // w <- (1 - decay) * w after an iteration without gain
 };
 
 struct SolverParams {
