@@ -1,5 +1,7 @@
 // `mawpf solve`: read map and scenario, run a solver, write the result file.
+#include <atomic>
 #include <iostream>
+#include <thread>
 #include <memory>
 #include <set>
 #include <vector>
@@ -103,12 +105,22 @@ ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const
   return file;
 }
 
-// Computes LB one agent at a time, so this check-up keeps at most one table alive.
-long long compute_lower_bound(const Instance& instance) {
-  long long sum = 0;
-  for (int i = 0; i < instance.num_agents(); ++i) {
-    DistanceTable table(*instance.model, instance.goals[i]);
-    sum += table.get(instance.starts[i]);
+// LB: the solver's own figure when it reports one (every solver of this
+// build has the start distances in its tables already), else computed here
+// one agent at a time on two threads, so at most two tables are alive.
+long long compute_lower_bound(const Instance& instance, const Stats& stats) {
+  if (const std::string* reported = stats.find("soc_lb")) return std::stoll(*reported);
+  std::atomic<long long> sum{0};
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < instance.num_agents(); i = next++) {
+      DistanceTable table(*instance.model, instance.goals[i]);
+      sum += table.get(instance.starts[i]);
+    }
+  };
+  {
+    std::jthread helper(work);
+    work();
   }
   return sum;
 }
@@ -139,12 +151,14 @@ int run_solve(const SolveFlags& f, Streams io) {
       result.plan.clear();
     }
   }
-  const long long lower_bound = compute_lower_bound(instance);
+  const long long lower_bound = compute_lower_bound(instance, result.stats);
   ResultFile file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
   std::vector<std::pair<std::string, std::string>> extra = {
       {"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}, {"scen_file", f.scen}};
   if (self_check != "ok") extra.push_back({"self_check", self_check});
-  for (const auto& kv : result.stats.entries()) extra.push_back(kv);
+  for (const auto& kv : result.stats.entries()) {
+    if (kv.first != "soc_lb") extra.push_back(kv);
+  }
   write_text_file(f.output, format_result(file, *grid, extra));
   if (f.verbosity >= 1) {
     io.out << "solver=" << f.solver << " status=" << to_string(result.status) << " soc=" << file.soc
