@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <thread>
 #include <unordered_set>
@@ -20,6 +21,10 @@ struct LowNode {
   std::int32_t depth;
   AgentState state;
 };
+
+// Work (PIBT calls, deterministic unlike time) without progress before the
+// first restart; about a second of generator work on a laptop core.
+constexpr long long kInitialPatience = 300000;
 
 struct HighNode {
   std::int32_t parent = -1;
@@ -53,6 +58,7 @@ class Search {
   void unpack(const std::uint32_t* p, Config& q) const;
 
   std::int32_t add_node(const std::vector<Config>& edge, std::int32_t parent);
+  void watch_progress(std::int32_t created);
   bool is_goal(std::int32_t id) const;
   void load_top(std::int32_t id);
   void expand_low(std::int32_t id, std::uint32_t low);
@@ -83,6 +89,16 @@ class Search {
   std::vector<pibt::Constraint> constraints_;
   Config fixed_config_;
   long long checks_ = 0, check_failures_ = 0;
+
+  // Restarts on stagnation: when `patience_` PIBT calls pass without a new
+  // node of smaller h (sum of distances to goal), the root is pushed on top
+  // of the stack again (the explored table and all nodes are kept, so the
+  // search stays complete); the patience doubles after each restart.
+  long long patience_ = kInitialPatience;
+  long long since_best_ = 0;
+  long long calls_seen_ = 0;
+  long long best_h_ = std::numeric_limits<long long>::max();
+  long long restarts_ = 0;
 };
 
 Search::Search(const Instance& instance, const SolveOptions& options)
@@ -145,6 +161,26 @@ std::int32_t Search::add_node(const std::vector<Config>& edge, std::int32_t pare
   nodes_.push_back(std::move(node));
   open_.push_back(id);
   return id;
+}
+
+void Search::watch_progress(std::int32_t created) {
+  since_best_ += generator_.stats().pibt_calls - calls_seen_ + 1;
+  calls_seen_ = generator_.stats().pibt_calls;
+  if (created >= 0) {
+    const std::uint32_t* p = packed(created);
+    long long h = 0;
+    for (int i = 0; i < n_; ++i) h += dist_.agent(i).get_index(p[i]);
+    if (h < best_h_) {
+      best_h_ = h;
+      since_best_ = 0;
+    }
+  }
+  if (since_best_ <= patience_ || nodes_[0].low_head == nodes_[0].low.size()) return;
+  open_.push_back(0);
+  ++restarts_;
+  since_best_ = 0;
+  patience_ *= 2;
+  best_h_ = std::numeric_limits<long long>::max();
 }
 
 bool Search::is_goal(std::int32_t id) const {
@@ -230,6 +266,7 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("generator_calls", g.calls + checks_);
   result.stats.set("generator_failures", g.failures + check_failures_);
   result.stats.set("pibt_calls", g.pibt_calls);
+  result.stats.set("restarts", restarts_);
   return result;
 }
 
@@ -247,16 +284,17 @@ Result Search::run() {
     if (is_goal(id)) return finish(SolveStatus::kSolved, backtrack(id));
     HighNode& node = nodes_[id];
     if (node.low_head == node.low.size()) {
-      open_.pop_back();
+      open_.pop_back();  // exhausted; a duplicate entry (restart) pops at once
       node.low = {};
+      node.low_head = 0;
       node.priorities = {};
       continue;
     }
     const std::uint32_t low = node.low[node.low_head++];
     load_top(id);
     expand_low(id, low);
-    if (!successor(low, edge)) continue;
-    add_node(edge, id);
+    const bool created = successor(low, edge) && add_node(edge, id) >= 0;
+    watch_progress(created ? static_cast<std::int32_t>(nodes_.size()) - 1 : -1);
   }
   return finish(SolveStatus::kUnsolvable, {});
 }

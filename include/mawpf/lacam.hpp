@@ -19,6 +19,12 @@
 //    call PIBT: its Q_1 is taken as is when the single step is collision-free.
 //    Hence every legal successor configuration is eventually generated, and
 //    an exhausted search proves the instance unsolvable (both modes).
+//  - Restarts (not in the paper; DFS runtimes are heavy-tailed when a few
+//    agents get entangled deep in the tree): after 300000 PIBT calls (a
+//    deterministic measure of work, about a second) without a new node of
+//    smaller sum of distances, the root is pushed on top of the stack
+//    again, the patience doubling each time. Nodes and the explored table
+//    are kept, so completeness is unaffected. Stat "restarts".
 //  - Priorities per node as in LaCAM: copied from the parent, +1 per agent
 //    away from its goal, reset to the fractional tie-breaker at the goal.
 #include "mawpf/solver.hpp"
