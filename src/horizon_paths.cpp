@@ -7,14 +7,14 @@ namespace mawpf {
 
 std::size_t CandidateSet::bytes() const {
   return sizeof(CandidateSet) + nodes.capacity() * sizeof(Node) +
-         (leaf.capacity() + last_index.capacity()) * sizeof(std::uint32_t) + moves.capacity() +
+         (leaf.capacity() + chains.capacity() + last_index.capacity()) * sizeof(std::uint32_t) + moves.capacity() +
          first_of.capacity() + firsts.capacity() * sizeof(AgentState);
 }
 
 HorizonPaths::HorizonPaths(const MotionModel& model, int horizon, bool prune,
                            std::size_t max_cache_bytes)
     : model_(&model), horizon_(horizon), prune_(prune), max_cache_bytes_(max_cache_bytes) {
-  if (horizon < 1 || horizon > 31) throw std::invalid_argument("horizon must be in [1, 31]");
+  if (horizon < 1 || horizon > 32) throw std::invalid_argument("horizon must be in [1, 32]");
   build_successor_graph();
   slot_.assign(model.num_states(), 0);
   stamp_.assign(model.num_states(), 0);
@@ -68,6 +68,7 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   scratch.horizon = horizon_;
   scratch.nodes.clear();
   scratch.leaf.clear();
+  scratch.chains.clear();
   scratch.last_index.clear();
   scratch.moves.clear();
   scratch.first_of.clear();
@@ -89,6 +90,7 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   set->horizon = horizon_;
   set->nodes.assign(scratch.nodes.begin(), scratch.nodes.end());
   set->leaf.assign(scratch.leaf.begin(), scratch.leaf.end());
+  set->chains.assign(scratch.chains.begin(), scratch.chains.end());
   set->last_index.assign(scratch.last_index.begin(), scratch.last_index.end());
   set->moves.assign(scratch.moves.begin(), scratch.moves.end());
   set->first_of.assign(scratch.first_of.begin(), scratch.first_of.end());
@@ -103,6 +105,9 @@ std::uint32_t HorizonPaths::add_node(CandidateSet& set, std::uint32_t state, std
 
 void HorizonPaths::add_leaf(CandidateSet& set, std::uint32_t node, std::uint32_t state, int moves) {
   set.leaf.push_back(node);
+  const std::size_t begin = set.chains.size();
+  set.chains.resize(begin + horizon_);
+  for (std::uint32_t at = node, t = horizon_; t-- > 0; at = set.nodes[at].parent) set.chains[begin + t] = at;
   set.last_index.push_back(state);
   set.moves.push_back(static_cast<std::uint8_t>(moves));
   set.first_of.push_back(static_cast<std::uint8_t>(set.firsts.size() - 1));

@@ -89,6 +89,7 @@ class Search {
   std::vector<pibt::Constraint> constraints_;
   Config fixed_config_;
   long long checks_ = 0, check_failures_ = 0;
+  long long soc_lb_ = -1;  // sum of c*_i once known
 
   // Restarts on stagnation: when `patience_` PIBT calls pass without a new
   // node of smaller h (sum of distances to goal), the root is pushed on top
@@ -267,15 +268,19 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("generator_failures", g.failures + check_failures_);
   result.stats.set("pibt_calls", g.pibt_calls);
   result.stats.set("restarts", restarts_);
+  if (soc_lb_ >= 0) result.stats.set("soc_lb", soc_lb_);
   return result;
 }
 
 Result Search::run() {
   dist_.warm_up(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), options_->deadline);
   if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
+  long long lb = 0;
   for (int d : dist_.start_distances()) {
     if (d == DistanceTable::kUnreachable) return finish(SolveStatus::kUnsolvable, {});
+    lb += d;
   }
+  soc_lb_ = lb;
   add_node({instance_->starts}, -1);
   std::vector<Config> edge;
   while (!open_.empty()) {

@@ -10,11 +10,17 @@ namespace {
 
 // Candidate sort key, ascending: distance | moves | random tie-break | index.
 constexpr int kIndexBits = 24;
-constexpr int kTieBits = 19;
-constexpr int kMovesBits = 5;
+constexpr int kTieBits = 18;
+constexpr int kMovesBits = 6;
 constexpr std::uint64_t kIndexMask = (std::uint64_t{1} << kIndexBits) - 1;
 constexpr std::uint64_t kTieMask = (std::uint64_t{1} << kTieBits) - 1;
 constexpr std::uint64_t kNoKey = ~std::uint64_t{0};
+// Nested PIBT calls allowed below one top-level call of a generation; past
+// it, further inheritance in that subtree fails at once. Bounds the cost of
+// the backtracking search with undo (exponential in the worst case) and
+// rarely binds: on random-64-64-20 with 200 agents 87% of all calls come
+// from subtrees of at most 1000 calls.
+constexpr long long kSubtreeBudget = 1000;
 // A rolling-horizon run gives up after this many committed steps.
 constexpr long long kMaxSteps = 100000;
 
@@ -48,7 +54,6 @@ Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtP
       fixed_(n_),
       has_fixed_(n_, 0),
       rankings_(n_),
-      chain_(horizon_),
       touch_head_(instance.grid->num_cells(), -1) {
   if (params_.sort_k < 1) params_.sort_k = 1;
 }
@@ -110,6 +115,7 @@ bool Generator::generate(const Config& from, std::span<const int> order,
   bool ok = true;
   for (const int i : order) {
     if (planned_[i]) continue;
+    subtree_budget_ = kSubtreeBudget;
     if (!plan(i)) {
       ok = false;
       break;
@@ -163,11 +169,11 @@ bool Generator::plan(int i) {
 // Checks candidate k step by step against the reservations, sharing the
 // verdict on common prefixes through the call's node memo.
 bool Generator::path_is_free(int i, const CandidateSet& cands, std::size_t k, std::size_t memo) {
-  cands.chain(k, chain_);
+  const std::uint32_t* ids = cands.chain(k);
   AgentState prev = (*from_)[i];
   for (int t = 0; t < horizon_; ++t) {
-    const auto& node = cands.nodes[chain_[t]];
-    std::uint8_t& verdict = memo_[memo + chain_[t]];
+    const auto& node = cands.nodes[ids[t]];
+    std::uint8_t& verdict = memo_[memo + ids[t]];
     if (verdict == 0) verdict = reservation_.step_collides(t, prev, node.state) ? 2 : 1;
     if (verdict == 2) return false;
     prev = node.state;
@@ -229,6 +235,7 @@ bool Generator::plan_division_sort(int i, const CandidateSet& cands, std::size_t
   refresh_ranking(i, cands);
   Ranking& r = rankings_[i];
   const auto group_of = [](std::uint64_t key) { return key >> (kTieBits + kIndexBits); };
+  const std::uint64_t salt = rng_();
   for (std::size_t pos = 0; pos < r.keys.size();) {
     if (r.sorted <= pos) extend_ranking(r);
     // Complete the group (equal distance and moves) of keys[pos], then shuffle it.
@@ -236,9 +243,8 @@ bool Generator::plan_division_sort(int i, const CandidateSet& cands, std::size_t
     while (r.sorted < r.keys.size() && group_of(r.keys[r.sorted - 1]) == group) extend_ranking(r);
     std::size_t end = pos + 1;
     while (end < r.sorted && group_of(r.keys[end]) == group) ++end;
-    const std::uint64_t salt = end - pos > 1 ? rng_() : 0;
     for (std::size_t q = pos; q + 1 < end; ++q) {
-      std::swap(r.keys[q], r.keys[q + mix(salt ^ q) % (end - q)]);
+      std::swap(r.keys[q], r.keys[q + mix(salt + q) % (end - q)]);
     }
     for (std::size_t q = pos; q < end; ++q) {
       if (try_candidate(i, cands, r.keys[q], memo)) return true;
@@ -276,7 +282,7 @@ bool Generator::inherit(int i) {
       const int j = touch_pairs_[k].second;
       if (j == i || planned_[j]) continue;
       if (!reservation_.collides((*from_)[j], fallback(j))) continue;
-      ok = plan(j);
+      ok = --subtree_budget_ >= 0 && plan(j);
     }
   });
   return ok;
@@ -323,8 +329,10 @@ Result solve(const Instance& instance, const SolveOptions& options) {
     result.status = SolveStatus::kTimeout;
     return result;
   }
+  long long soc_lb = 0;
   for (int d : dist.start_distances()) {
     if (d == DistanceTable::kUnreachable) return result;  // kFailed: a goal is unreachable
+    soc_lb += d;
   }
   Generator generator(instance, dist, options.params.pibt, options.seed);
   std::vector<float> priorities = initial_priorities(instance, dist);
@@ -354,6 +362,7 @@ Result solve(const Instance& instance, const SolveOptions& options) {
   result.stats.set("generator_calls", generator.stats().calls);
   result.stats.set("generator_failures", generator.stats().failures);
   result.stats.set("pibt_calls", generator.stats().pibt_calls);
+  result.stats.set("soc_lb", soc_lb);
   if (status == SolveStatus::kSolved) result.plan = std::move(plan);
   return result;
 }

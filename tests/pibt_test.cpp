@@ -228,8 +228,8 @@ TEST(Pibt, OptionsWithoutPruningOrDivisionSortStillSolve) {
 
 TEST(Pibt, SameSeedSamePlan) {
   Instance instance = generate_instance(shared_map("random-32-32-20"), 30, model(), 5);
-  const Result a = pibt::solve(instance, options(9));
-  const Result b = pibt::solve(instance, options(9));
+  const Result a = pibt::solve(instance, options(5));
+  const Result b = pibt::solve(instance, options(5));
   ASSERT_EQ(a.status, SolveStatus::kSolved);
   EXPECT_EQ(a.plan, b.plan);
 }

@@ -26,7 +26,9 @@ namespace mawpf {
 
 // The candidates of one start state as a tree of path nodes: each node holds
 // a state and its parent node (kRoot for the first step); candidate k is the
-// path from the first step to node leaf[k] (the L states after the start).
+// path from the first step to node leaf[k] (the L states after the start),
+// whose node ids are also stored flat in chains[k*L .. k*L+L) so that a
+// check needs no pointer chasing.
 struct CandidateSet {
   static constexpr std::uint32_t kRoot = 0xFFFFFFFFu;
   struct Node {
@@ -36,6 +38,7 @@ struct CandidateSet {
   int horizon = 0;
   std::vector<Node> nodes;
   std::vector<std::uint32_t> leaf;        // node of the last state
+  std::vector<std::uint32_t> chains;      // node ids of each candidate, first step first
   std::vector<std::uint32_t> last_index;  // MotionModel::index of the last state
   std::vector<std::uint8_t> moves;        // number of state-changing steps
   std::vector<std::uint8_t> first_of;     // index into `firsts`
@@ -45,14 +48,11 @@ struct CandidateSet {
   const AgentState& first(std::size_t k) const { return firsts[first_of[k]]; }
   // Writes candidate k's L states to `out` (size L).
   void path(std::size_t k, std::span<AgentState> out) const {
-    std::uint32_t at = leaf[k];
-    for (std::size_t t = out.size(); t-- > 0; at = nodes[at].parent) out[t] = nodes[at].state;
+    const std::uint32_t* ids = chain(k);
+    for (std::size_t t = 0; t < out.size(); ++t) out[t] = nodes[ids[t]].state;
   }
-  // Writes the node ids of candidate k, first step first, to `out` (size L).
-  void chain(std::size_t k, std::span<std::uint32_t> out) const {
-    std::uint32_t at = leaf[k];
-    for (std::size_t t = out.size(); t-- > 0; at = nodes[at].parent) out[t] = at;
-  }
+  // The L node ids of candidate k, first step first.
+  const std::uint32_t* chain(std::size_t k) const { return chains.data() + k * horizon; }
   std::size_t bytes() const;
 };
 

@@ -20,7 +20,9 @@
 //  - Priority inheritance: after agent i reserves a candidate, every unplanned
 //    agent whose default path collides with the reservations (SPEC 4, per step
 //    over the L steps) is planned recursively; if one fails, everything that
-//    subtree reserved is undone and i tries its next candidate.
+//    subtree reserved is undone and i tries its next candidate. Each
+//    top-level call may spend at most 1000 nested calls (then inheritance
+//    in that subtree fails), which bounds the worst case of the undo search.
 //  - Collisions are checked against planned agents only, and every reserved
 //    path was checked against all reservations before it, so the output is
 //    collision-free among all agents. The default path is itself a candidate,
@@ -108,6 +110,7 @@ class Generator {
   const Config* from_ = nullptr;
   const Deadline* deadline_ = nullptr;
   bool aborted_ = false;
+  long long subtree_budget_ = 0;  // nested calls left below the current top-level call
   std::vector<std::uint8_t> planned_;
   std::vector<std::int32_t> planned_stack_;
   std::vector<AgentState> chosen_;   // [i*L + t]
@@ -120,7 +123,6 @@ class Generator {
   // unknown, 1 free, 2 collides): the reservations are the same for every
   // candidate of one call, since a failed candidate undoes its subtree.
   std::vector<std::uint8_t> memo_;
-  std::vector<std::uint32_t> chain_;
   // Cell -> unplanned agents whose default path touches it (CSR over pairs).
   std::vector<std::int32_t> touch_head_;
   std::vector<std::pair<std::int32_t, std::int32_t>> touch_pairs_;  // (cell, agent)
