@@ -157,6 +157,12 @@ SoftAStarResult Solver::plan_soft(int agent, const Path* old_path) {
       const int old_length = static_cast<int>(old_path->size()) - 1;
       limits.max_arrival = std::max(limits.max_arrival, old_length + std::max(0, params_.horizon_growth));
     }
+    const std::int64_t budget = old_path == nullptr ? params_.initial_wide_budget : params_.repair_wide_budget;
+    if (budget > 0) {
+      limits.tight_arrival = limits.max_arrival;
+      limits.tighten_after = budget;
+      limits.max_arrival = -1;
+    }
   }
   SoftAStarResult r = soft_space_time_astar(*instance_.model, tables_.agent(agent), table_, agent,
                                             instance_.starts[agent], deadline(), limits);

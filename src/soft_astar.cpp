@@ -125,6 +125,7 @@ class SoftSearch {
              const Deadline& deadline, const SoftAStarLimits& limits)
       : model_(model),
         max_arrival_(limits.max_arrival),
+        limits_(limits),
         to_goal_(to_goal),
         table_(table),
         agent_(agent),
@@ -153,6 +154,7 @@ class SoftSearch {
 
   const MotionModel& model_;
   int max_arrival_;
+  const SoftAStarLimits limits_;
   DistanceTable& to_goal_;
   const ReservationTable& table_;
   const int agent_;
@@ -218,6 +220,7 @@ SoftAStarResult SoftSearch::run(const AgentState& start) {
     int top_c = 0, top_f = 0;
     const std::int32_t top = open_.pop(top_c, top_f);
     const Node node = nodes_[top];
+    if (max_arrival_ >= 0 && top_f > max_arrival_) continue;  // beyond a tightened bound
     if (node.terminal) {  // popped with the fewest (collisions, T): the best end
       result_.status = AStarStatus::kFound;
       result_.path = reconstruct(node.parent);
@@ -231,6 +234,10 @@ SoftAStarResult SoftSearch::run(const AgentState& start) {
     if (((++result_.expansions & 255) == 0 || seen_.grows_within(16)) && deadline_.expired()) {
       result_.status = AStarStatus::kTimeout;
       return result_;
+    }
+    if (limits_.tight_arrival >= 0 && result_.expansions == limits_.tighten_after) {
+      max_arrival_ = std::max<int>(limits_.tight_arrival, h0);
+      if (top_f > max_arrival_) continue;
     }
     if (node.state == goal_) {
       const int later = crossings_from(node.t);

@@ -167,6 +167,33 @@ TEST(Lns2SoftAStar, EndsAtAGoalCrossedLaterOnlyAtTheCostOfThoseCrossings) {
   EXPECT_LT(first_collision(*instance.model, late, free.path), 0);
 }
 
+// After tightening, the two-stage search is the tight-bound search; with a
+// budget it never reaches, it is the unbounded one.
+TEST(Lns2SoftAStar, TwoStageBoundMatchesTheSingleBounds) {
+  const Instance instance = generated("random-32-32-20", 60, 8);
+  DistanceTables tables(instance);
+  ReservationTable table(*instance.model);
+  int differ = 0;
+  for (int a = 0; a < instance.num_agents(); ++a) {
+    const int tight = tables.get(a, instance.starts[a]) + 3;
+    auto run = [&](int max_arrival, int tight_arrival, std::int64_t after) {
+      SoftAStarLimits limits;
+      limits.max_arrival = max_arrival;
+      limits.tight_arrival = tight_arrival;
+      limits.tighten_after = after;
+      return soft_space_time_astar(*instance.model, tables.agent(a), table, a, instance.starts[a], Deadline(), limits);
+    };
+    const auto bounded = run(tight, -1, 0), unbounded = run(-1, -1, 0);
+    const auto early = run(-1, tight, 1), never = run(-1, tight, std::int64_t{1} << 40);
+    EXPECT_EQ(early.path, bounded.path) << "agent " << a;
+    EXPECT_EQ(early.collisions, bounded.collisions);
+    EXPECT_EQ(never.path, unbounded.path) << "agent " << a;
+    differ += bounded.collisions != unbounded.collisions;
+    table.reserve_path(a, unbounded.path);
+  }
+  EXPECT_GT(differ, 0);  // the tight bound mattered somewhere
+}
+
 TEST(Lns2SoftAStar, ExpiredDeadlineIsATimeout) {
   const Instance instance = generated("random-32-32-20", 2, 1);
   DistanceTables tables(instance);
@@ -265,12 +292,20 @@ TEST(Lns2, SameSeedSamePlan) {
 }
 
 TEST(Lns2, EachNeighborhoodRepairs) {
-  const Instance instance = generated("random-32-32-20", 50, 2);
+  // The first instance whose initial soft PP leaves collisions (the initial
+  // solution does not depend on the neighbourhood heuristic).
+  std::uint64_t seed = 1;
+  while (seed < 20 && stat(lns2::solve(generated("random-32-32-20", 80, seed), lns_options(60000)),
+                           "initial_collisions") == 0) {
+    ++seed;
+  }
+  const Instance instance = generated("random-32-32-20", 80, seed);
   for (const std::string kind : {"collision", "randomwalk", "random"}) {
-    SCOPED_TRACE(kind);
+    SCOPED_TRACE(kind + " seed " + std::to_string(seed));
     const Result result = lns2::solve(instance, lns_options(60000, 1, kind));
     expect_valid_solution(instance, result);
     EXPECT_GT(stat(result, "initial_collisions"), 0);  // there was something to repair
+    EXPECT_GT(stat(result, "lns_iterations"), 0);
   }
 }
 

@@ -7,6 +7,12 @@
 // on sum-of-costs (MAPF-LNS with prioritized replanning under hard
 // constraints) until the deadline.
 //
+// Every soft search is bounded (see Lns2Params): it first runs as PP's search
+// would (no arrival bound, time layers merged past the table's last step) for
+// a budget of expansions, then falls back to an arrival bound of c*_i plus a
+// slack (or the agent's previous path length plus a growth), which caps the
+// horizon and so the cost of proving that a collision-free path does not exist.
+//
 // Result::stats: lns_iterations, initial_collisions (colliding pairs after the
 // soft PP), final_collisions, collisions_over_time ("ms:pairs;..." at the
 // start of the repair and at every improvement), and, once solved,

@@ -46,6 +46,13 @@ struct SoftAStarLimits {
   // max_arrival, and explores only states within that detour of the start
   // and goal, instead of every state of every layer.
   int max_arrival = -1;
+  // Two-stage bound: after `tighten_after` expansions the bound becomes
+  // `tight_arrival` (if >= 0). Nodes beyond it are then dropped when popped;
+  // their successors lie beyond it too (h is consistent), so from there on the
+  // search is exactly the tight-bound search. A wide first bound lets cheap
+  // searches wait as long as they need; the budget keeps costly ones bounded.
+  int tight_arrival = -1;
+  std::int64_t tighten_after = 0;
 };
 
 // Plans `agent` from `start` (time 0) to `to_goal.goal()` against `table`,

@@ -45,6 +45,12 @@ struct Lns2Params {
   // Slack of the initial soft PP (no previous path yet; smaller, as it plans
   // every agent); < 0: horizon_slack.
   int initial_slack = 16;
+  // A soft search first runs without an arrival bound (only the table's static
+  // layer bounds it, as in PP) and falls back to the bounds above after this
+  // many expansions; <= 0: the bounds from the start. Separate budgets for
+  // the initial soft PP and for the repair searches.
+  std::int64_t initial_wide_budget = 200000;
+  std::int64_t repair_wide_budget = 200000;
   double reaction_factor = 0.01;  // adaptive weights (LNS2): w <- r * gain / N + (1 - r) * w
   double decay_factor = 0.01;     // w <- (1 - decay) * w after an iteration without gain
 };
