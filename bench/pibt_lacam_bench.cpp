@@ -1,0 +1,82 @@
+// Google Benchmark for PIBT/LaCAM for MAWPF (Vmax=2, Trot=2, forbid):
+//  - CandidateEnumeration: candidate horizon paths of 512 start states
+//    (fresh cache each iteration), with and without pruning.
+//  - GeneratorCall: one PIBT-for-MAWPF call from a configuration reached
+//    after 40 rolling-horizon steps (warm caches), 200 agents.
+//  - LacamSolve: a whole LaCAM run, 200 agents on random-64-64-20.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "mawpf/horizon_paths.hpp"
+#include "mawpf/lacam.hpp"
+#include "mawpf/pibt.hpp"
+#include "mawpf/scenario.hpp"
+
+namespace {
+
+std::string maps_dir() {
+  const char* env = std::getenv("MAWPF_MAPS");
+  return env ? env : "../shared/maps";
+}
+
+std::shared_ptr<const mawpf::Grid> map(const std::string& name) {
+  return std::make_shared<const mawpf::Grid>(mawpf::load_map(maps_dir() + "/" + name + ".map"));
+}
+
+void BM_CandidateEnumeration(benchmark::State& state) {
+  const auto grid = map("random-64-64-20");
+  const mawpf::MotionModel model(*grid, mawpf::ModelParams{});
+  const bool prune = state.range(1) != 0;
+  std::size_t candidates = 0;
+  for (auto _ : state) {
+    mawpf::HorizonPaths paths(model, static_cast<int>(state.range(0)), prune);
+    candidates = 0;
+    for (std::uint32_t k = 0; k < 512; ++k) candidates += paths.get(model.state_at(k * 97 % model.num_states())).size();
+    benchmark::DoNotOptimize(candidates);
+  }
+  state.counters["candidates_per_state"] = static_cast<double>(candidates) / 512;
+  state.SetItemsProcessed(state.iterations() * 512);
+}
+BENCHMARK(BM_CandidateEnumeration)->Args({6, 1})->Args({6, 0})->Args({4, 1})->Unit(benchmark::kMillisecond);
+
+void BM_GeneratorCall(benchmark::State& state) {
+  const mawpf::Instance instance = mawpf::generate_instance(map("random-64-64-20"), 200, mawpf::ModelParams{}, 1);
+  mawpf::DistanceTables dist(instance);
+  const mawpf::PibtParams params;
+  mawpf::pibt::Generator generator(instance, dist, params, 1);
+  std::vector<float> priorities = mawpf::pibt::initial_priorities(instance, dist);
+  mawpf::Config q = instance.starts;
+  std::vector<mawpf::Config> out;
+  const mawpf::Deadline forever;
+  for (int step = 0; step < 40; ++step) {
+    if (!generator.generate(q, mawpf::pibt::priority_order(priorities), {}, out, forever)) break;
+    q = out[0];
+    mawpf::pibt::update_priorities(q, instance.goals, priorities);
+  }
+  const std::vector<int> order = mawpf::pibt::priority_order(priorities);
+  const long long calls_before = generator.stats().pibt_calls;
+  for (auto _ : state) benchmark::DoNotOptimize(generator.generate(q, order, {}, out, forever));
+  state.counters["pibt_calls"] = benchmark::Counter(
+      static_cast<double>(generator.stats().pibt_calls - calls_before), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_GeneratorCall)->Unit(benchmark::kMicrosecond);
+
+void BM_LacamSolve(benchmark::State& state) {
+  const mawpf::Instance instance =
+      mawpf::generate_instance(map("random-64-64-20"), 200, mawpf::ModelParams{}, state.range(0));
+  for (auto _ : state) {
+    mawpf::SolveOptions options;
+    options.seed = static_cast<std::uint64_t>(state.range(0));
+    options.deadline = mawpf::Deadline(30000);
+    const mawpf::Result r = mawpf::lacam::solve(instance, options);
+    if (r.status != mawpf::SolveStatus::kSolved) state.SkipWithError("not solved");
+  }
+}
+BENCHMARK(BM_LacamSolve)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
