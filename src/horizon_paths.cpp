@@ -16,6 +16,7 @@ HorizonPaths::HorizonPaths(const MotionModel& model, int horizon, bool prune,
     : model_(&model), horizon_(horizon), prune_(prune), max_cache_bytes_(max_cache_bytes) {
   if (horizon < 1 || horizon > 32) throw std::invalid_argument("horizon must be in [1, 32]");
   build_successor_graph();
+  cache_.resize(model.num_states());
   slot_.assign(model.num_states(), 0);
   stamp_.assign(model.num_states(), 0);
 }
@@ -41,17 +42,21 @@ void HorizonPaths::build_successor_graph() {
 }
 
 const CandidateSet& HorizonPaths::get(const AgentState& start) {
+  if (!model_->is_valid_state(start)) return empty_;
   const std::uint32_t key = model_->index(start);
-  auto it = cache_.find(key);
-  if (it != cache_.end()) return *it->second;
-  auto set = enumerate(start);
-  cache_bytes_ += set->bytes() + 64;
-  return *cache_.emplace(key, std::move(set)).first->second;
+  std::unique_ptr<CandidateSet>& slot = cache_[key];
+  if (!slot) {
+    slot = enumerate(start);
+    cache_bytes_ += slot->bytes();
+    cached_.push_back(key);
+  }
+  return *slot;
 }
 
 void HorizonPaths::trim() {
   if (cache_bytes_ <= max_cache_bytes_) return;
-  cache_.clear();
+  for (const std::uint32_t key : cached_) cache_[key].reset();
+  cached_.clear();
   cache_bytes_ = 0;
 }
 

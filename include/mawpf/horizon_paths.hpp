@@ -16,7 +16,6 @@
 #include <cstdint>
 #include <memory>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "mawpf/motion_model.hpp"
@@ -68,7 +67,7 @@ class HorizonPaths {
   const CandidateSet& get(const AgentState& start);
   // Drops the cache when it exceeds its budget; call between generator calls.
   void trim();
-  std::size_t cache_size() const { return cache_.size(); }
+  std::size_t cache_size() const { return cached_.size(); }
   std::size_t cache_bytes() const { return cache_bytes_; }
 
   // The stop path of `s` padded with stays to L states (written to `out`).
@@ -91,7 +90,9 @@ class HorizonPaths {
   bool prune_;
   std::size_t max_cache_bytes_;
   std::size_t cache_bytes_ = 0;
-  std::unordered_map<std::uint32_t, std::unique_ptr<CandidateSet>> cache_;
+  std::vector<std::unique_ptr<CandidateSet>> cache_;  // per state index (dense)
+  std::vector<std::uint32_t> cached_;                  // state indices present in cache_
+  CandidateSet empty_;                                 // for states outside the model
   std::vector<std::uint8_t> dead_;          // per state index: no free stop path
   std::vector<AgentState> state_of_;       // state index -> state
   std::vector<std::uint32_t> succ_begin_;  // CSR of live successors
