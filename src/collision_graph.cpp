@@ -62,7 +62,8 @@ int first_collision(const MotionModel& model, const Path& a, const Path& b) {
   // With a single state each, step 0 (both staying) still tells whether they share a cell.
   const std::size_t steps = std::max<std::size_t>(1, std::max(a.size(), b.size()) - 1);
   for (std::size_t t = 0; t < steps; ++t) {
-    if (steps_collide(model, state_at(a, t), state_at(a, t + 1), state_at(b, t), state_at(b, t + 1))) {
+    if (steps_collide(model, state_at(a, t), state_at(a, t + 1), state_at(b, t),
+                      state_at(b, t + 1))) {
       return static_cast<int>(t);
     }
   }
@@ -182,7 +183,9 @@ void PathPool::for_each_candidate(int agent, const Path& path, F&& f) const {
   }
 }
 
-std::vector<int> PathPool::colliding_with(int agent) const { return colliding_with(agent, paths_[agent]); }
+std::vector<int> PathPool::colliding_with(int agent) const {
+  return colliding_with(agent, paths_[agent]);
+}
 
 std::vector<int> PathPool::colliding_with(int agent, const Path& path) const {
   std::vector<int> out;

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <numeric>
 #include <random>
-#include <stdexcept>
 #include <utility>
 
 #include "mawpf/collision_graph.hpp"
@@ -32,26 +31,10 @@ std::vector<Config> joint_plan(const std::vector<Path>& paths) {
   for (const Path& p : paths) length = std::max(length, p.size());
   std::vector<Config> plan(length, Config(paths.size()));
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    for (std::size_t t = 0; t < length; ++t) plan[t][i] = paths[i][std::min(t, paths[i].size() - 1)];
+    for (std::size_t t = 0; t < length; ++t)
+      plan[t][i] = paths[i][std::min(t, paths[i].size() - 1)];
   }
   return plan;
-}
-
-std::vector<NeighborhoodKind> repair_kinds(const std::string& name) {
-  if (name == "adaptive") {
-    return {NeighborhoodKind::kCollision, NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
-  }
-  const auto kind = parse_neighborhood(name);
-  if (!kind) throw std::invalid_argument("lns2: unknown neighborhood '" + name + "'");
-  return {*kind};
-}
-
-// Refinement has no collisions to follow: the collision-based heuristic
-// becomes the adaptive choice between the other two.
-std::vector<NeighborhoodKind> refine_kinds(const std::string& name) {
-  const auto kind = parse_neighborhood(name);
-  if (kind && *kind != NeighborhoodKind::kCollision) return {*kind};
-  return {NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
 }
 
 enum class Outcome : std::uint8_t { kDone, kTimeout };
@@ -68,14 +51,18 @@ class Solver {
         pool_(*instance.model, n_),
         graph_(n_),
         rng_(options.seed),
-        repair_selector_(repair_kinds(params_.neighborhood), params_.reaction_factor, params_.decay_factor),
-        refine_selector_(refine_kinds(params_.neighborhood), params_.reaction_factor, params_.decay_factor) {}
+        repair_selector_(repair_kinds(params_.neighborhood), params_.reaction_factor,
+                         params_.decay_factor),
+        refine_selector_(refine_kinds(params_.neighborhood), params_.reaction_factor,
+                         params_.decay_factor) {}
 
   Result run();
 
  private:
   const Deadline& deadline() const { return options_.deadline; }
-  bool iterations_left() const { return params_.max_iterations <= 0 || iterations_ < params_.max_iterations; }
+  bool iterations_left() const {
+    return params_.max_iterations <= 0 || iterations_ < params_.max_iterations;
+  }
   bool compute_distances(Result& result);
   Outcome initial_solution();
   Outcome repair_iteration();
@@ -95,7 +82,9 @@ class Solver {
   long long soc() const;
   void sample_collisions();
   void write_stats(Result& result) const;
-  NeighborhoodContext context() { return NeighborhoodContext{*instance_.model, pool_, graph_, rng_, size()}; }
+  NeighborhoodContext context() {
+    return NeighborhoodContext{*instance_.model, pool_, graph_, rng_, size()};
+  }
   int size() const { return std::max(1, std::min(params_.neighbor_size, n_)); }
 
   const Instance& instance_;
@@ -136,7 +125,8 @@ bool Solver::compute_distances(Result& result) {
 Outcome Solver::initial_solution() {
   std::vector<int> order(n_);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return distances_[a] > distances_[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return distances_[a] > distances_[b]; });
   for (int agent : order) {
     SoftAStarResult r = plan_soft(agent, nullptr);
     if (r.status != AStarStatus::kFound) return Outcome::kTimeout;  // kNoPath: excluded by c* < inf
@@ -151,13 +141,16 @@ Outcome Solver::initial_solution() {
 SoftAStarResult Solver::plan_soft(int agent, const Path* old_path) {
   SoftAStarLimits limits;
   if (params_.horizon_slack >= 0) {
-    const int slack = old_path == nullptr && params_.initial_slack >= 0 ? params_.initial_slack : params_.horizon_slack;
+    const int slack = old_path == nullptr && params_.initial_slack >= 0 ? params_.initial_slack
+                                                                        : params_.horizon_slack;
     limits.max_arrival = distances_[agent] + slack;
     if (old_path != nullptr) {
       const int old_length = static_cast<int>(old_path->size()) - 1;
-      limits.max_arrival = std::max(limits.max_arrival, old_length + std::max(0, params_.horizon_growth));
+      limits.max_arrival =
+          std::max(limits.max_arrival, old_length + std::max(0, params_.horizon_growth));
     }
-    const std::int64_t budget = old_path == nullptr ? params_.initial_wide_budget : params_.repair_wide_budget;
+    const std::int64_t budget =
+        old_path == nullptr ? params_.initial_wide_budget : params_.repair_wide_budget;
     if (budget > 0) {
       limits.tight_arrival = limits.max_arrival;
       limits.tighten_after = budget;
@@ -249,8 +242,8 @@ Outcome Solver::repair_iteration() {
   ++iterations_;
   if (gain > 0) sample_collisions();
   if (options_.verbosity >= 2) {
-    std::fprintf(stderr, "lns2: iteration %d %s |N|=%zu pairs %d -> %zu %s, colliding pairs %d\n", iterations_,
-                 to_string(kind).c_str(), agents.size(), old_pairs, new_pairs.size(),
+    std::fprintf(stderr, "lns2: iteration %d %s |N|=%zu pairs %d -> %zu %s, colliding pairs %d\n",
+                 iterations_, to_string(kind).c_str(), agents.size(), old_pairs, new_pairs.size(),
                  accept ? "accepted" : "rejected", graph_.num_pairs());
   }
   return timeout ? Outcome::kTimeout : Outcome::kDone;
@@ -307,8 +300,8 @@ Outcome Solver::refine_iteration(bool& stop) {
   shuffle_agents(order, rng_);
   bool complete = true, timeout = false;
   for (int a : order) {
-    AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a, instance_.starts[a],
-                                     deadline());
+    AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
+                                     instance_.starts[a], deadline());
     expansions_ += r.expansions;
     timeout = r.status == AStarStatus::kTimeout;
     if (r.status != AStarStatus::kFound) {
@@ -324,7 +317,8 @@ Outcome Solver::refine_iteration(bool& stop) {
   }
   const bool accept = complete && new_soc <= old_soc;
   if (!accept) restore(agents, old_paths);
-  refine_selector_.update(accept ? static_cast<double>(old_soc - new_soc) : 0.0, static_cast<int>(agents.size()));
+  refine_selector_.update(accept ? static_cast<double>(old_soc - new_soc) : 0.0,
+                          static_cast<int>(agents.size()));
   ++iterations_;
   ++refine_iterations_;
   return timeout ? Outcome::kTimeout : Outcome::kDone;
@@ -345,7 +339,8 @@ void Solver::sample_collisions() {
 void Solver::write_stats(Result& result) const {
   result.stats.set("lns_iterations", static_cast<long long>(iterations_));
   result.stats.set("initial_collisions", static_cast<long long>(initial_collisions_));
-  result.stats.set("final_collisions", static_cast<long long>(initial_collisions_ < 0 ? -1 : graph_.num_pairs()));
+  result.stats.set("final_collisions",
+                   static_cast<long long>(initial_collisions_ < 0 ? -1 : graph_.num_pairs()));
   result.stats.set("collisions_over_time", collisions_over_time_);
   result.stats.set("astar_expansions", static_cast<long long>(expansions_));
   result.stats.set("lns_weights", repair_selector_.describe());
@@ -363,10 +358,12 @@ Result Solver::run() {
   Result result;
   if (!compute_distances(result)) return result;
   Outcome outcome = initial_solution();
-  while (outcome == Outcome::kDone && graph_.num_pairs() > 0 && iterations_left() && !deadline().expired()) {
+  while (outcome == Outcome::kDone && graph_.num_pairs() > 0 && iterations_left() &&
+         !deadline().expired()) {
     outcome = repair_iteration();
   }
-  const bool solved = outcome == Outcome::kDone && initial_collisions_ >= 0 && graph_.num_pairs() == 0;
+  const bool solved =
+      outcome == Outcome::kDone && initial_collisions_ >= 0 && graph_.num_pairs() == 0;
   if (solved) {
     first_solution_ms_ = deadline().elapsed_ms();
     first_solution_soc_ = soc();
@@ -381,15 +378,18 @@ Result Solver::run() {
   }
   write_stats(result);
   if (options_.verbosity >= 1) {
-    std::fprintf(stderr, "lns2: %s after %d iterations, initial pairs %d, final pairs %d, weights %s\n",
-                 to_string(result.status).c_str(), iterations_, initial_collisions_, graph_.num_pairs(),
-                 repair_selector_.describe().c_str());
+    std::fprintf(stderr,
+                 "lns2: %s after %d iterations, initial pairs %d, final pairs %d, weights %s\n",
+                 to_string(result.status).c_str(), iterations_, initial_collisions_,
+                 graph_.num_pairs(), repair_selector_.describe().c_str());
   }
   return result;
 }
 
 }  // namespace
 
-Result solve(const Instance& instance, const SolveOptions& options) { return Solver(instance, options).run(); }
+Result solve(const Instance& instance, const SolveOptions& options) {
+  return Solver(instance, options).run();
+}
 
 }  // namespace mawpf::lns2

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
+#include <stdexcept>
 
 namespace mawpf {
 namespace {
 
-bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+bool contains(const std::vector<int>& v, int x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
 
 void insert_sorted(std::vector<int>& v, int x) {
   const auto it = std::lower_bound(v.begin(), v.end(), x);
@@ -18,7 +21,8 @@ int wanted(const NeighborhoodContext& ctx) { return std::min(ctx.size, ctx.pool.
 
 // Adds agents met by random walks from random members until `members` has N
 // agents or `max_failures` walks in a row met nobody new.
-void grow_by_walks(const NeighborhoodContext& ctx, std::vector<int>& members, const WalkFilter& filter) {
+void grow_by_walks(const NeighborhoodContext& ctx, std::vector<int>& members,
+                   const WalkFilter& filter) {
   int failures = 0;
   const int max_failures = 2 * wanted(ctx) + 4;
   while (static_cast<int>(members.size()) < wanted(ctx) && failures < max_failures) {
@@ -41,9 +45,12 @@ void grow_by_walks(const NeighborhoodContext& ctx, std::vector<int>& members, co
 
 std::string to_string(NeighborhoodKind kind) {
   switch (kind) {
-    case NeighborhoodKind::kCollision: return "collision";
-    case NeighborhoodKind::kRandomWalk: return "randomwalk";
-    case NeighborhoodKind::kRandom: return "random";
+    case NeighborhoodKind::kCollision:
+      return "collision";
+    case NeighborhoodKind::kRandomWalk:
+      return "randomwalk";
+    case NeighborhoodKind::kRandom:
+      return "random";
   }
   return "random";
 }
@@ -53,6 +60,21 @@ std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name) {
   if (name == "randomwalk") return NeighborhoodKind::kRandomWalk;
   if (name == "random") return NeighborhoodKind::kRandom;
   return std::nullopt;
+}
+
+std::vector<NeighborhoodKind> repair_kinds(const std::string& name) {
+  if (name == "adaptive") {
+    return {NeighborhoodKind::kCollision, NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
+  }
+  const auto kind = parse_neighborhood(name);
+  if (!kind) throw std::invalid_argument("lns2: unknown neighborhood '" + name + "'");
+  return {*kind};
+}
+
+std::vector<NeighborhoodKind> refine_kinds(const std::string& name) {
+  const auto kind = parse_neighborhood(name);
+  if (kind && *kind != NeighborhoodKind::kCollision) return {*kind};
+  return {NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
 }
 
 int random_walk_hit(const NeighborhoodContext& ctx, int agent, const std::vector<int>& exclude,
@@ -95,8 +117,8 @@ std::vector<int> collision_neighborhood(const NeighborhoodContext& ctx, const Wa
   std::vector<int> members;
   int a = comp[ctx.rng() % comp.size()];
   insert_sorted(members, a);
-  for (long long steps = 0; static_cast<int>(members.size()) < wanted(ctx) && steps < 1000LL * wanted(ctx);
-       ++steps) {
+  for (long long steps = 0;
+       static_cast<int>(members.size()) < wanted(ctx) && steps < 1000LL * wanted(ctx); ++steps) {
     const std::vector<int>& next = ctx.graph.neighbors(a);
     a = next[ctx.rng() % next.size()];
     insert_sorted(members, a);
@@ -104,7 +126,8 @@ std::vector<int> collision_neighborhood(const NeighborhoodContext& ctx, const Wa
   return members;
 }
 
-std::vector<int> random_walk_neighborhood(const NeighborhoodContext& ctx, int seed, const WalkFilter& filter) {
+std::vector<int> random_walk_neighborhood(const NeighborhoodContext& ctx, int seed,
+                                          const WalkFilter& filter) {
   std::vector<int> members = {seed};
   grow_by_walks(ctx, members, filter);
   return members;
@@ -128,7 +151,8 @@ std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed) {
   return members;
 }
 
-AdaptiveSelector::AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double reaction, double decay)
+AdaptiveSelector::AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double reaction,
+                                   double decay)
     : kinds_(std::move(kinds)), weights_(kinds_.size(), 1.0), reaction_(reaction), decay_(decay) {}
 
 NeighborhoodKind AdaptiveSelector::choose(std::mt19937_64& rng) {

@@ -121,8 +121,8 @@ class SeenTable {
 
 class SoftSearch {
  public:
-  SoftSearch(const MotionModel& model, DistanceTable& to_goal, const ReservationTable& table, int agent,
-             const Deadline& deadline, const SoftAStarLimits& limits)
+  SoftSearch(const MotionModel& model, DistanceTable& to_goal, const ReservationTable& table,
+             int agent, const Deadline& deadline, const SoftAStarLimits& limits)
       : model_(model),
         max_arrival_(limits.max_arrival),
         limits_(limits),
@@ -141,7 +141,9 @@ class SoftSearch {
  private:
   std::uint64_t key(std::uint32_t state_index, int t) const {
     const auto layer = static_cast<std::uint64_t>(std::min(t, merge_layer_));
-    return static_cast<std::uint64_t>(state_index) * (static_cast<std::uint64_t>(merge_layer_) + 1) + layer;
+    return static_cast<std::uint64_t>(state_index) *
+               (static_cast<std::uint64_t>(merge_layer_) + 1) +
+           layer;
   }
   // crossings_[t]: collisions of holding the goal from time t on.
   void build_goal_crossings();
@@ -198,7 +200,8 @@ void SoftSearch::expand(int index) {
     const std::uint32_t next_index = model_.index(next);
     const std::uint16_t h = to_goal_.get_index(next_index);
     if (h == DistanceTable::kUnreachable) return;  // includes dead ends (no free stop path)
-    if (max_arrival_ >= 0 && node.t + 1 + h > max_arrival_) return;  // before the costlier conflict count
+    if (max_arrival_ >= 0 && node.t + 1 + h > max_arrival_)
+      return;  // before the costlier conflict count
     const int penalty = table_.count_conflicts(agent_, node.t, node.state, next);
     push(next, next_index, node.t + 1, node.c + penalty, index, h);
   });

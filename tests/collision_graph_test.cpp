@@ -30,7 +30,8 @@ std::vector<Config> joint(const std::vector<Path>& paths) {
   for (const Path& p : paths) k = std::max(k, p.size());
   std::vector<Config> plan(k, Config(paths.size()));
   for (std::size_t t = 0; t < k; ++t) {
-    for (std::size_t i = 0; i < paths.size(); ++i) plan[t][i] = paths[i][std::min(t, paths[i].size() - 1)];
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      plan[t][i] = paths[i][std::min(t, paths[i].size() - 1)];
   }
   return plan;
 }
@@ -48,8 +49,8 @@ ValidationReport validate_paths(const std::shared_ptr<const Grid>& grid, Followe
 }
 
 // Checks first_collision on one pair against `expected` and against the validator.
-void expect_pair(const std::shared_ptr<const Grid>& grid, FollowerMode follower, const Path& a, const Path& b,
-                 bool expected) {
+void expect_pair(const std::shared_ptr<const Grid>& grid, FollowerMode follower, const Path& a,
+                 const Path& b, bool expected) {
   const MotionModel model(*grid, mode(follower));
   const int step = first_collision(model, a, b);
   EXPECT_EQ(step >= 0, expected) << "follower=" << to_string(follower);
@@ -69,11 +70,12 @@ class CollisionGraphPairs : public ::testing::Test {
 
 TEST_F(CollisionGraphPairs, VertexCollisionInBothModes) {
   // A drives east along row 2, B south along column 2: both enter (2,2) at step 2.
-  const Path a = {s(0, 2, kEast), s(0, 2, kEast, 1), s(1, 2, kEast, 1), s(2, 2, kEast, 1), s(3, 2, kEast, 1),
-                  s(4, 2, kEast)};
-  const Path b = {s(2, 0, kSouth), s(2, 0, kSouth, 1), s(2, 1, kSouth, 1), s(2, 2, kSouth, 1),
-                  s(2, 3, kSouth, 1), s(2, 4, kSouth)};
-  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow}) expect_pair(grid, m, a, b, true);
+  const Path a = {s(0, 2, kEast),    s(0, 2, kEast, 1), s(1, 2, kEast, 1),
+                  s(2, 2, kEast, 1), s(3, 2, kEast, 1), s(4, 2, kEast)};
+  const Path b = {s(2, 0, kSouth),    s(2, 0, kSouth, 1), s(2, 1, kSouth, 1),
+                  s(2, 2, kSouth, 1), s(2, 3, kSouth, 1), s(2, 4, kSouth)};
+  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow})
+    expect_pair(grid, m, a, b, true);
   const MotionModel model(*grid, mode(FollowerMode::kAllow));
   EXPECT_EQ(first_collision(model, a, b), 2);
 }
@@ -81,7 +83,8 @@ TEST_F(CollisionGraphPairs, VertexCollisionInBothModes) {
 TEST_F(CollisionGraphPairs, SwapCollisionInBothModes) {
   const Path a = {s(0, 0, kEast), s(0, 0, kEast, 1), s(1, 0, kEast)};
   const Path b = {s(1, 0, kWest), s(1, 0, kWest, 1), s(0, 0, kWest)};
-  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow}) expect_pair(grid, m, a, b, true);
+  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow})
+    expect_pair(grid, m, a, b, true);
 }
 
 TEST_F(CollisionGraphPairs, FollowingIsACollisionOnlyUnderForbid) {
@@ -95,27 +98,31 @@ TEST_F(CollisionGraphPairs, FollowingIsACollisionOnlyUnderForbid) {
 TEST_F(CollisionGraphPairs, FastSweepThroughAnOccupiedCell) {
   // B at speed 2 sweeps (1,1), (2,1), (3,1) in one step; A waits at (2,1).
   const Path a = {s(2, 1, kSouth), s(2, 1, kSouth), s(2, 1, kSouth)};
-  const Path b = {s(0, 1, kEast), s(0, 1, kEast, 1), s(1, 1, kEast, 2), s(3, 1, kEast, 1), s(4, 1, kEast)};
-  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow}) expect_pair(grid, m, a, b, true);
+  const Path b = {s(0, 1, kEast), s(0, 1, kEast, 1), s(1, 1, kEast, 2), s(3, 1, kEast, 1),
+                  s(4, 1, kEast)};
+  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow})
+    expect_pair(grid, m, a, b, true);
 }
 
 TEST_F(CollisionGraphPairs, GoalHoldCrossing) {
   // A reaches its goal (1,2) at t = 2 and holds it; B drives through (1,2) at step 3.
   const Path a = {s(0, 2, kEast), s(0, 2, kEast, 1), s(1, 2, kEast)};
-  const Path b = {s(1, 0, kSouth), s(1, 0, kSouth), s(1, 0, kSouth, 1), s(1, 1, kSouth, 1), s(1, 2, kSouth, 1),
-                  s(1, 3, kSouth, 1), s(1, 4, kSouth)};
-  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow}) expect_pair(grid, m, a, b, true);
+  const Path b = {s(1, 0, kSouth),    s(1, 0, kSouth),    s(1, 0, kSouth, 1), s(1, 1, kSouth, 1),
+                  s(1, 2, kSouth, 1), s(1, 3, kSouth, 1), s(1, 4, kSouth)};
+  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow})
+    expect_pair(grid, m, a, b, true);
   const MotionModel model(*grid, mode(FollowerMode::kForbid));
   EXPECT_EQ(first_collision(model, a, b), 3);
 }
 
 TEST_F(CollisionGraphPairs, PassingBeforeTheGoalIsReachedIsFine) {
   // B crosses (1,2) during steps 2-3 and is gone before A arrives there at t = 6.
-  const Path a = {s(0, 2, kEast), s(0, 2, kEast), s(0, 2, kEast), s(0, 2, kEast), s(0, 2, kEast),
-                  s(0, 2, kEast, 1), s(1, 2, kEast)};
-  const Path b = {s(1, 0, kSouth), s(1, 0, kSouth, 1), s(1, 1, kSouth, 1), s(1, 2, kSouth, 1),
-                  s(1, 3, kSouth, 1), s(1, 4, kSouth)};
-  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow}) expect_pair(grid, m, a, b, false);
+  const Path a = {s(0, 2, kEast), s(0, 2, kEast),    s(0, 2, kEast), s(0, 2, kEast),
+                  s(0, 2, kEast), s(0, 2, kEast, 1), s(1, 2, kEast)};
+  const Path b = {s(1, 0, kSouth),    s(1, 0, kSouth, 1), s(1, 1, kSouth, 1),
+                  s(1, 2, kSouth, 1), s(1, 3, kSouth, 1), s(1, 4, kSouth)};
+  for (FollowerMode m : {FollowerMode::kForbid, FollowerMode::kAllow})
+    expect_pair(grid, m, a, b, false);
 }
 
 // A random legal path: random successors (dead ends excluded), then the stop path.
@@ -140,7 +147,8 @@ TEST(CollisionGraph, RandomPlansAgreeWithTheValidator) {
     const MotionModel model(*grid, mode(m));
     for (int trial = 0; trial < 300; ++trial) {
       std::vector<int> cells;
-      for (int c = 0; c < grid->num_cells(); ++c) if (grid->passable(c)) cells.push_back(c);
+      for (int c = 0; c < grid->num_cells(); ++c)
+        if (grid->passable(c)) cells.push_back(c);
       std::vector<Path> paths;
       for (int i = 0; i < 3; ++i) {
         const std::size_t k = rng() % cells.size();
@@ -160,14 +168,15 @@ TEST(CollisionGraph, RandomPlansAgreeWithTheValidator) {
         }
       }
       const ValidationReport report = validate_paths(grid, m, paths);
-      ASSERT_EQ(report.valid(), graph.num_pairs() == 0) << (report.valid() ? "" : report.violation->message);
+      ASSERT_EQ(report.valid(), graph.num_pairs() == 0)
+          << (report.valid() ? "" : report.violation->message);
       if (!report.valid()) {
         ++invalid;
         EXPECT_EQ(report.violation->step, first) << report.violation->message;
       }
     }
   }
-  EXPECT_GT(invalid, 50);  // the sample exercises collisions
+  EXPECT_GT(invalid, 50);   // the sample exercises collisions
   EXPECT_LT(invalid, 550);  // and collision-free plans
 }
 
@@ -218,7 +227,8 @@ TEST(CollisionGraph, PoolQueriesMatchBruteForce) {
   }
   EXPECT_EQ(pool.makespan(), [&] {
     std::size_t m = 1;
-    for (int i = 0; i < 8; ++i) if (i != 5) m = std::max(m, paths[i].size());
+    for (int i = 0; i < 8; ++i)
+      if (i != 5) m = std::max(m, paths[i].size());
     return static_cast<int>(m) - 1;
   }());
 }

@@ -33,8 +33,8 @@ ModelParams model_params(FollowerMode follower = FollowerMode::kForbid) {
   return p;
 }
 
-SolveOptions lns_options(double limit_ms, std::uint64_t seed = 1, const std::string& neighborhood = "adaptive",
-                         bool refine = false) {
+SolveOptions lns_options(double limit_ms, std::uint64_t seed = 1,
+                         const std::string& neighborhood = "adaptive", bool refine = false) {
   SolveOptions o;
   o.deadline = Deadline(limit_ms);
   o.seed = seed;
@@ -82,10 +82,12 @@ int soft_cost(const ReservationTable& table, int agent, const Path& path) {
 
 TEST(Lns2SoftAStar, FreeTableGivesAShortestPath) {
   const auto grid = testing::inline_map("......\n.@@...\n...@..\n......");
-  const Instance instance = make_instance(grid, model_params(), {at(*grid, 0, 0, kEast)}, {at(*grid, 5, 3, 2)});
+  const Instance instance =
+      make_instance(grid, model_params(), {at(*grid, 0, 0, kEast)}, {at(*grid, 5, 3, 2)});
   DistanceTables tables(instance);
   ReservationTable table(*instance.model);
-  const auto r = soft_space_time_astar(*instance.model, tables.agent(0), table, 0, instance.starts[0], Deadline());
+  const auto r = soft_space_time_astar(*instance.model, tables.agent(0), table, 0,
+                                       instance.starts[0], Deadline());
   ASSERT_EQ(r.status, AStarStatus::kFound);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(static_cast<int>(r.path.size()) - 1, tables.get(0, instance.starts[0]));
@@ -102,9 +104,10 @@ TEST(Lns2SoftAStar, AgreesWithTheHardSearch) {
     ReservationTable table(*instance.model);
     int with_collisions = 0;
     for (int a = 0; a < instance.num_agents(); ++a) {
-      const auto hard = space_time_astar(*instance.model, tables.agent(a), table, a, instance.starts[a], Deadline());
-      const auto soft =
-          soft_space_time_astar(*instance.model, tables.agent(a), table, a, instance.starts[a], Deadline());
+      const auto hard = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                         instance.starts[a], Deadline());
+      const auto soft = soft_space_time_astar(*instance.model, tables.agent(a), table, a,
+                                              instance.starts[a], Deadline());
       ASSERT_EQ(soft.status, AStarStatus::kFound);
       EXPECT_EQ(soft.collisions, soft_cost(table, a, soft.path)) << "agent " << a;
       if (hard.status == AStarStatus::kFound) {
@@ -123,17 +126,19 @@ TEST(Lns2SoftAStar, AgreesWithTheHardSearch) {
 TEST(Lns2SoftAStar, CollidesWhenItMustAndRespectsTheArrivalBound) {
   // A one-row corridor: agent 0 drives east end to end, agent 1 must go west.
   const auto grid = testing::inline_map("........");
-  const Instance instance = make_instance(grid, model_params(), {at(*grid, 0, 0, kEast), at(*grid, 7, 0, kWest)},
-                                          {at(*grid, 7, 0, kEast), at(*grid, 0, 0, kWest)});
+  const Instance instance =
+      make_instance(grid, model_params(), {at(*grid, 0, 0, kEast), at(*grid, 7, 0, kWest)},
+                    {at(*grid, 7, 0, kEast), at(*grid, 0, 0, kWest)});
   DistanceTables tables(instance);
   ReservationTable table(*instance.model);
-  const auto first = soft_space_time_astar(*instance.model, tables.agent(0), table, 0, instance.starts[0], Deadline());
+  const auto first = soft_space_time_astar(*instance.model, tables.agent(0), table, 0,
+                                           instance.starts[0], Deadline());
   ASSERT_EQ(first.status, AStarStatus::kFound);
   table.reserve_path(0, first.path);
   SoftAStarLimits limits;
   limits.max_arrival = tables.get(1, instance.starts[1]) + 2;
-  const auto r =
-      soft_space_time_astar(*instance.model, tables.agent(1), table, 1, instance.starts[1], Deadline(), limits);
+  const auto r = soft_space_time_astar(*instance.model, tables.agent(1), table, 1,
+                                       instance.starts[1], Deadline(), limits);
   ASSERT_EQ(r.status, AStarStatus::kFound);
   EXPECT_GT(r.collisions, 0);
   EXPECT_EQ(r.collisions, soft_cost(table, 1, r.path));
@@ -157,11 +162,13 @@ TEST(Lns2SoftAStar, EndsAtAGoalCrossedLaterOnlyAtTheCostOfThoseCrossings) {
   table.reserve_path(0, late);
   SoftAStarLimits tight;
   tight.max_arrival = tables.get(1, instance.starts[1]) + 1;
-  const auto r = soft_space_time_astar(*instance.model, tables.agent(1), table, 1, instance.starts[1], Deadline(), tight);
+  const auto r = soft_space_time_astar(*instance.model, tables.agent(1), table, 1,
+                                       instance.starts[1], Deadline(), tight);
   ASSERT_EQ(r.status, AStarStatus::kFound);
   EXPECT_GT(r.collisions, 0);
   EXPECT_EQ(r.collisions, soft_cost(table, 1, r.path));
-  const auto free = soft_space_time_astar(*instance.model, tables.agent(1), table, 1, instance.starts[1], Deadline());
+  const auto free = soft_space_time_astar(*instance.model, tables.agent(1), table, 1,
+                                          instance.starts[1], Deadline());
   ASSERT_EQ(free.status, AStarStatus::kFound);
   EXPECT_EQ(free.collisions, 0);  // unbounded: it waits until the crossing is over
   EXPECT_LT(first_collision(*instance.model, late, free.path), 0);
@@ -181,7 +188,8 @@ TEST(Lns2SoftAStar, TwoStageBoundMatchesTheSingleBounds) {
       limits.max_arrival = max_arrival;
       limits.tight_arrival = tight_arrival;
       limits.tighten_after = after;
-      return soft_space_time_astar(*instance.model, tables.agent(a), table, a, instance.starts[a], Deadline(), limits);
+      return soft_space_time_astar(*instance.model, tables.agent(a), table, a, instance.starts[a],
+                                   Deadline(), limits);
     };
     const auto bounded = run(tight, -1, 0), unbounded = run(-1, -1, 0);
     const auto early = run(-1, tight, 1), never = run(-1, tight, std::int64_t{1} << 40);
@@ -198,7 +206,8 @@ TEST(Lns2SoftAStar, ExpiredDeadlineIsATimeout) {
   const Instance instance = generated("random-32-32-20", 2, 1);
   DistanceTables tables(instance);
   ReservationTable table(*instance.model);
-  const auto r = soft_space_time_astar(*instance.model, tables.agent(0), table, 0, instance.starts[0], Deadline(0));
+  const auto r = soft_space_time_astar(*instance.model, tables.agent(0), table, 0,
+                                       instance.starts[0], Deadline(0));
   EXPECT_EQ(r.status, AStarStatus::kTimeout);
 }
 
@@ -207,8 +216,10 @@ TEST(Lns2Neighborhood, ShapesOfTheThreeHeuristics) {
   DistanceTables tables(instance);
   ReservationTable table(*instance.model);
   PathPool pool(*instance.model, instance.num_agents());
-  for (int a = 0; a < instance.num_agents(); ++a) {  // shortest paths, ignoring each other: many collisions
-    const auto r = soft_space_time_astar(*instance.model, tables.agent(a), table, a, instance.starts[a], Deadline());
+  for (int a = 0; a < instance.num_agents();
+       ++a) {  // shortest paths, ignoring each other: many collisions
+    const auto r = soft_space_time_astar(*instance.model, tables.agent(a), table, a,
+                                         instance.starts[a], Deadline());
     pool.set_path(a, r.path);
   }
   const CollisionGraph graph = pool.build_graph();
@@ -216,8 +227,8 @@ TEST(Lns2Neighborhood, ShapesOfTheThreeHeuristics) {
   std::mt19937_64 rng(9);
   const NeighborhoodContext ctx{*instance.model, pool, graph, rng, 8};
   auto well_formed = [](const std::vector<int>& n) {
-    return std::is_sorted(n.begin(), n.end()) && std::adjacent_find(n.begin(), n.end()) == n.end() &&
-           n.size() <= 8 && !n.empty();
+    return std::is_sorted(n.begin(), n.end()) &&
+           std::adjacent_find(n.begin(), n.end()) == n.end() && n.size() <= 8 && !n.empty();
   };
   const int seed = graph.colliding_agents().front();
   for (int trial = 0; trial < 20; ++trial) {
@@ -249,8 +260,10 @@ TEST(Lns2Neighborhood, AdaptiveWeightsFollowTheLns2Update) {
 }
 
 TEST(Lns2, SolvesSharedMapsInBothFollowerModes) {
-  const std::vector<std::pair<std::string, int>> cases = {
-      {"random-32-32-20", 40}, {"room-32-32-4", 25}, {"warehouse-10-20-10-2-1", 30}, {"empty-32-32", 50}};
+  const std::vector<std::pair<std::string, int>> cases = {{"random-32-32-20", 40},
+                                                          {"room-32-32-4", 25},
+                                                          {"warehouse-10-20-10-2-1", 30},
+                                                          {"empty-32-32", 50}};
   for (FollowerMode mode : {FollowerMode::kForbid, FollowerMode::kAllow}) {
     for (const auto& [map, agents] : cases) {
       SCOPED_TRACE(map + " follower=" + to_string(mode));
@@ -357,15 +370,19 @@ TEST(Lns2, CommandLineFlags) {
   const std::string map = testing::maps_dir() + "/random-32-32-20.map";
   const std::string scen = dir.path("a.scen"), result = dir.path("r.txt");
   ASSERT_EQ(run_cli({"gen", "-m", map, "-N", "30", "--seed", "2", "-o", scen}).code, 0);
-  const CliRun solve = run_cli({"solve", "-m", map, "-i", scen, "-N", "30", "--solver", "lns2", "--neighborhood",
-                                "collision", "--neighbor-size", "4", "--refine", "-t", "3", "-o", result});
+  const CliRun solve =
+      run_cli({"solve", "-m", map, "-i", scen, "-N", "30", "--solver", "lns2", "--neighborhood",
+               "collision", "--neighbor-size", "4", "--refine", "-t", "3", "-o", result});
   ASSERT_EQ(solve.code, 0) << solve.err;
   EXPECT_EQ(run_cli({"validate", "-m", map, result, "-i", scen}).code, 0);
-  EXPECT_EQ(run_cli({"solve", "-m", map, "-i", scen, "-N", "30", "--solver", "lns2", "--neighborhood", "bogus",
-                     "-o", result})
+  EXPECT_EQ(run_cli({"solve", "-m", map, "-i", scen, "-N", "30", "--solver", "lns2",
+                     "--neighborhood", "bogus", "-o", result})
                 .code,
             2);
-  EXPECT_EQ(run_cli({"solve", "-m", map, "-i", scen, "-N", "30", "--solver", "pp", "--refine", "-o", result}).code, 2);
+  EXPECT_EQ(run_cli({"solve", "-m", map, "-i", scen, "-N", "30", "--solver", "pp", "--refine", "-o",
+                     result})
+                .code,
+            2);
 }
 
 }  // namespace

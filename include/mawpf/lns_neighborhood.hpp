@@ -21,6 +21,14 @@ std::string to_string(NeighborhoodKind kind);
 // "collision" | "randomwalk" | "random"; nothing for anything else ("adaptive" included).
 std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name);
 
+// The heuristics that `--neighborhood name` selects: all three for
+// "adaptive" in the repair phase, else the named one. Throws
+// std::invalid_argument for an unknown name.
+std::vector<NeighborhoodKind> repair_kinds(const std::string& name);
+// Refinement has no collisions to follow: "adaptive" and "collision" become
+// the adaptive choice between random walk and random.
+std::vector<NeighborhoodKind> refine_kinds(const std::string& name);
+
 // May a random walk of `agent` step into `next`, reaching it at time `t_next`?
 using WalkFilter = std::function<bool(int agent, const AgentState& next, int t_next)>;
 
@@ -45,7 +53,8 @@ int random_walk_hit(const NeighborhoodContext& ctx, int agent, const std::vector
 // Empty when the graph has no edge.
 std::vector<int> collision_neighborhood(const NeighborhoodContext& ctx, const WalkFilter& filter);
 // `seed` plus agents met by random walks from the members' paths.
-std::vector<int> random_walk_neighborhood(const NeighborhoodContext& ctx, int seed, const WalkFilter& filter);
+std::vector<int> random_walk_neighborhood(const NeighborhoodContext& ctx, int seed,
+                                          const WalkFilter& filter);
 // `seed` (if >= 0) plus agents drawn uniformly at random.
 std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed);
 
@@ -55,7 +64,8 @@ std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed);
 // w_k <- (1 - decay) * w_k. All weights start at 1.
 class AdaptiveSelector {
  public:
-  explicit AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double reaction = 0.01, double decay = 0.01);
+  explicit AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double reaction = 0.01,
+                            double decay = 0.01);
   NeighborhoodKind choose(std::mt19937_64& rng);
   // Updates the weight of the last choice.
   void update(double improvement, int neighborhood_size);

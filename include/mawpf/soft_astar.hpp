@@ -30,8 +30,9 @@ namespace mawpf {
 
 struct SoftAStarResult {
   AStarStatus status = AStarStatus::kNoPath;
-  Path path;           // Q_0 .. Q_T (Q_0 = start, Q_T = goal) when found
-  int collisions = 0;  // penalty of the path: conflicting cells of its steps + goal crossings after T
+  Path path;  // Q_0 .. Q_T (Q_0 = start, Q_T = goal) when found
+  int collisions =
+      0;  // penalty of the path: conflicting cells of its steps + goal crossings after T
   std::int64_t expansions = 0;
   std::int64_t generated = 0;
 };
