@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <limits>
 #include <random>
 #include <thread>
@@ -13,13 +14,12 @@
 namespace mawpf::lacam {
 namespace {
 
-// A constraint node: fixes agent `agent` to `state` in Q_1, on top of the
+// A constraint node of a high-level node's tree: at depth d it fixes agent
+// order[d-1] to `state` (a MotionModel index) in Q_1, on top of the
 // constraints of its parent (-1 for the root, which constrains nothing).
 struct LowNode {
   std::int32_t parent;
-  std::int32_t agent;
-  std::int32_t depth;
-  AgentState state;
+  std::uint32_t state;
 };
 
 // Work (PIBT calls, deterministic unlike time) without progress before the
@@ -31,8 +31,12 @@ struct HighNode {
   std::uint32_t edge_begin = 0;  // macro: intermediate configs Q_1..Q_{L-1} in edges_
   std::uint32_t edge_count = 0;
   std::vector<float> priorities;
-  std::vector<std::uint32_t> low;  // FIFO of constraint nodes
-  std::size_t low_head = 0;
+  // The constraint tree in creation order, which is BFS order: the FIFO of
+  // unvisited constraint nodes is [tree_head, size). A deque grows without
+  // copying (no latency spikes when a tree reaches millions of nodes).
+  std::deque<LowNode> tree;
+  std::size_t tree_head = 0;
+  bool exhausted() const { return tree_head == tree.size(); }
 };
 
 class Search {
@@ -61,8 +65,9 @@ class Search {
   void watch_progress(std::int32_t created);
   bool is_goal(std::int32_t id) const;
   void load_top(std::int32_t id);
-  void expand_low(std::int32_t id, std::uint32_t low);
-  bool successor(std::uint32_t low, std::vector<Config>& edge);
+  int collect_constraints(std::int32_t id, std::size_t low);
+  void expand_low(std::int32_t id, std::size_t low, int depth);
+  bool successor(int depth, std::vector<Config>& edge);
   std::vector<Config> backtrack(std::int32_t id) const;
   Result finish(SolveStatus status, std::vector<Config> plan) const;
 
@@ -78,7 +83,7 @@ class Search {
   std::vector<std::uint32_t> configs_;
   std::vector<std::uint32_t> edges_;
   std::vector<HighNode> nodes_;
-  std::vector<LowNode> low_nodes_;
+  long long low_nodes_ = 0;
   std::unordered_set<std::int32_t, ConfigKeyHash, ConfigKeyEq> explored_;
   std::vector<std::int32_t> open_;
 
@@ -157,8 +162,8 @@ std::int32_t Search::add_node(const std::vector<Config>& edge, std::int32_t pare
     node.priorities = nodes_[parent].priorities;
     pibt::update_priorities(edge.back(), instance_->goals, node.priorities);
   }
-  node.low.push_back(static_cast<std::uint32_t>(low_nodes_.size()));
-  low_nodes_.push_back(LowNode{-1, -1, 0, AgentState{}});
+  node.tree.push_back(LowNode{-1, 0});
+  ++low_nodes_;
   nodes_.push_back(std::move(node));
   open_.push_back(id);
   return id;
@@ -176,7 +181,7 @@ void Search::watch_progress(std::int32_t created) {
       since_best_ = 0;
     }
   }
-  if (since_best_ <= patience_ || nodes_[0].low_head == nodes_[0].low.size()) return;
+  if (since_best_ <= patience_ || nodes_[0].exhausted()) return;
   open_.push_back(0);
   ++restarts_;
   since_best_ = 0;
@@ -199,30 +204,40 @@ void Search::load_top(std::int32_t id) {
   top_order_ = pibt::priority_order(nodes_[id].priorities);
 }
 
+// The constraints of constraint node `low` of node `id` (into constraints_);
+// returns its depth.
+int Search::collect_constraints(std::int32_t id, std::size_t low) {
+  const std::deque<LowNode>& tree = nodes_[id].tree;
+  int depth = 0;
+  for (auto k = static_cast<std::int32_t>(low); tree[k].parent >= 0; k = tree[k].parent) ++depth;
+  constraints_.clear();
+  int d = depth;
+  for (auto k = static_cast<std::int32_t>(low); tree[k].parent >= 0; k = tree[k].parent) {
+    constraints_.push_back(pibt::Constraint{top_order_[--d], model_->state_at(tree[k].state)});
+  }
+  return depth;
+}
+
 // Grows the constraint tree below `low`: agent order[depth] is fixed to each
 // successor of its state that is no dead end and can still reach its goal.
-void Search::expand_low(std::int32_t id, std::uint32_t low) {
-  const std::int32_t depth = low_nodes_[low].depth;
+void Search::expand_low(std::int32_t id, std::size_t low, int depth) {
   if (depth >= n_) return;
   const int agent = top_order_[depth];
-  const auto first = low_nodes_.size();
+  std::deque<LowNode>& tree = nodes_[id].tree;
+  const auto first = static_cast<std::ptrdiff_t>(tree.size());
   DistanceTable& table = dist_.agent(agent);
   model_->for_each_successor(top_config_[agent], [&](const AgentState& next) {
     if (next.speed > 0 && !model_->stop_path_is_free(next)) return;
     if (table.get(next) == DistanceTable::kUnreachable) return;
-    low_nodes_.push_back(LowNode{static_cast<std::int32_t>(low), agent, depth + 1, next});
+    tree.push_back(LowNode{static_cast<std::int32_t>(low), model_->index(next)});
   });
-  std::shuffle(low_nodes_.begin() + static_cast<std::ptrdiff_t>(first), low_nodes_.end(), rng_);
-  for (auto k = first; k < low_nodes_.size(); ++k) nodes_[id].low.push_back(static_cast<std::uint32_t>(k));
+  std::shuffle(tree.begin() + first, tree.end(), rng_);
+  low_nodes_ += static_cast<long long>(tree.size()) - first;
 }
 
-// The edge (Q_1 or Q_1..Q_L) generated under the constraints of `low`.
-bool Search::successor(std::uint32_t low, std::vector<Config>& edge) {
-  constraints_.clear();
-  for (auto k = static_cast<std::int32_t>(low); low_nodes_[k].parent >= 0; k = low_nodes_[k].parent) {
-    constraints_.push_back(pibt::Constraint{low_nodes_[k].agent, low_nodes_[k].state});
-  }
-  if (low_nodes_[low].depth >= n_) {
+// The edge (Q_1 or Q_1..Q_L) generated under constraints_ (of that depth).
+bool Search::successor(int depth, std::vector<Config>& edge) {
+  if (depth >= n_) {
     // Everything fixed: take Q_1 as is when the step is collision-free.
     ++checks_;
     fixed_config_.assign(n_, AgentState{});
@@ -263,7 +278,7 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("horizon", static_cast<long long>(generator_.horizon()));
   result.stats.set("macro", static_cast<long long>(macro_ ? 1 : 0));
   result.stats.set("hl_nodes", static_cast<long long>(nodes_.size()));
-  result.stats.set("ll_nodes", static_cast<long long>(low_nodes_.size()));
+  result.stats.set("ll_nodes", low_nodes_);
   result.stats.set("generator_calls", g.calls + checks_);
   result.stats.set("generator_failures", g.failures + check_failures_);
   result.stats.set("pibt_calls", g.pibt_calls);
@@ -288,17 +303,18 @@ Result Search::run() {
     const std::int32_t id = open_.back();
     if (is_goal(id)) return finish(SolveStatus::kSolved, backtrack(id));
     HighNode& node = nodes_[id];
-    if (node.low_head == node.low.size()) {
-      open_.pop_back();  // exhausted; a duplicate entry (restart) pops at once
-      node.low = {};
-      node.low_head = 0;
+    if (node.exhausted()) {
+      open_.pop_back();  // a duplicate entry (restart) pops at once
+      std::deque<LowNode>().swap(node.tree);
+      node.tree_head = 0;
       node.priorities = {};
       continue;
     }
-    const std::uint32_t low = node.low[node.low_head++];
+    const std::size_t low = node.tree_head++;
     load_top(id);
-    expand_low(id, low);
-    const bool created = successor(low, edge) && add_node(edge, id) >= 0;
+    const int depth = collect_constraints(id, low);
+    expand_low(id, low, depth);
+    const bool created = successor(depth, edge) && add_node(edge, id) >= 0;
     watch_progress(created ? static_cast<std::int32_t>(nodes_.size()) - 1 : -1);
   }
   return finish(SolveStatus::kUnsolvable, {});
