@@ -95,6 +95,7 @@ Result solve(const Instance& instance, const SolveOptions& options) {
     result.status = *stop;
     return result;
   }
+  result.stats.set("soc_lb", std::accumulate(lengths.begin(), lengths.end(), 0LL));
   std::vector<int> order = default_order(lengths);
   std::mt19937_64 rng(options.seed);
   ReservationTable table(*instance.model);
