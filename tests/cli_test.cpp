@@ -13,19 +13,8 @@
 namespace mawpf {
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-CliRun mawpf_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "mawpf");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  std::ostringstream out, err;
-  const int code = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::CliRun;
+constexpr auto mawpf_cli = testing::run_cli;
 
 // Exit code 2 and exactly one stderr line containing every fragment.
 void expect_bad_input(const CliRun& r, const std::vector<std::string>& fragments) {

@@ -26,17 +26,10 @@ ModelParams model(FollowerMode mode = FollowerMode::kForbid) {
 }
 
 SolveOptions options(std::uint64_t seed, double limit_ms = 30000) {
-  SolveOptions o;
-  o.deadline = Deadline(limit_ms);
-  o.seed = seed;
-  return o;
+  return testing::solve_options(seed, limit_ms);
 }
 
-void expect_valid(const Instance& instance, const Result& result) {
-  ASSERT_EQ(result.status, SolveStatus::kSolved);
-  const ValidationReport report = validate_plan(instance, result.plan);
-  EXPECT_TRUE(report.valid()) << report.violation->message;
-}
+constexpr auto expect_valid = testing::expect_solved_and_valid;
 
 // Two agents swap ends of a corridor; the only passing place is a one-cell
 // pocket below the middle of the corridor.

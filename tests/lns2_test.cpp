@@ -351,19 +351,8 @@ TEST(Lns2, TimeLimitIsHonouredWithoutAPlan) {
   EXPECT_LT(elapsed, 300 + 60) << "the deadline is checked every 256 expansions";
 }
 
-struct CliRun {
-  int code;
-  std::string err;
-};
-
-CliRun run_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "mawpf");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  std::ostringstream out, err;
-  const int code = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, err.str()};
-}
+using testing::CliRun;
+constexpr auto run_cli = testing::run_cli;
 
 TEST(Lns2, CommandLineFlags) {
   testing::TempDir dir;

@@ -27,17 +27,10 @@ ModelParams model(FollowerMode mode = FollowerMode::kForbid) {
 }
 
 SolveOptions options(std::uint64_t seed, double limit_ms = 20000) {
-  SolveOptions o;
-  o.deadline = Deadline(limit_ms);
-  o.seed = seed;
-  return o;
+  return testing::solve_options(seed, limit_ms);
 }
 
-void expect_valid(const Instance& instance, const Result& result) {
-  ASSERT_EQ(result.status, SolveStatus::kSolved);
-  const ValidationReport report = validate_plan(instance, result.plan);
-  EXPECT_TRUE(report.valid()) << report.violation->message;
-}
+constexpr auto expect_valid = testing::expect_solved_and_valid;
 
 // Independent pairwise check of one step (SPEC 4) with MotionModel::swept_cells.
 bool step_collides(const MotionModel& m, const AgentState& fa, const AgentState& ta, const AgentState& fb,

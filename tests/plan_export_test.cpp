@@ -178,19 +178,8 @@ TEST_F(PlanExportTest, PageIsSelfContainedAndCannotBeBrokenByItsData) {
   EXPECT_EQ(closes, 2u);  // the data element and the code element
 }
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-CliRun mawpf_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "mawpf");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  std::ostringstream out, err;
-  const int code = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::CliRun;
+constexpr auto mawpf_cli = testing::run_cli;
 
 void expect_one_line_error(const CliRun& r, const std::string& fragment) {
   EXPECT_EQ(r.code, 2) << r.err;

@@ -5,11 +5,16 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
+#include "mawpf/cli.hpp"
 #include "mawpf/grid.hpp"
 #include "mawpf/instance.hpp"
+#include "mawpf/solver.hpp"
+#include "mawpf/validator.hpp"
 
 namespace mawpf::testing {
 
@@ -62,6 +67,35 @@ class TempDir {
 
 inline AgentState at(const Grid& g, int x, int y, int heading = 0, int speed = 0) {
   return AgentState{g.cell(x, y), static_cast<std::uint8_t>(heading), static_cast<std::uint8_t>(speed)};
+}
+
+// Runs the command line in process: `mawpf ARGS...`.
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+inline CliRun run_cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "mawpf");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  std::ostringstream out, err;
+  const int code = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+inline SolveOptions solve_options(std::uint64_t seed, double limit_ms) {
+  SolveOptions o;
+  o.deadline = Deadline(limit_ms);
+  o.seed = seed;
+  return o;
+}
+
+// The oracle: a solver's result must be solved and accepted by the validator.
+inline void expect_solved_and_valid(const Instance& instance, const Result& result) {
+  ASSERT_EQ(result.status, SolveStatus::kSolved);
+  const ValidationReport report = validate_plan(instance, result.plan);
+  EXPECT_TRUE(report.valid()) << report.violation->message;
 }
 
 }  // namespace mawpf::testing
