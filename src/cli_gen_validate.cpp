@@ -28,12 +28,7 @@ int run_gen(const GenFlags& f, Streams io) {
   auto grid = load_shared_map(f.map);
   Instance instance = generate_instance(grid, f.agents, params, f.seed);
   // optimal_length holds c*_i in the MAWPF state graph for the given model.
-  std::vector<int> optimal;
-  for (int i = 0; i < instance.num_agents(); ++i) {
-    DistanceTable table(*instance.model, instance.goals[i]);
-    optimal.push_back(table.get(instance.starts[i]));
-  }
-  write_text_file(f.output, format_scenario(instance, optimal));
+  write_text_file(f.output, format_scenario(instance, start_distances_low_memory(instance, 2)));
   io.out << "wrote " << f.agents << " agents to " << f.output << "\n";
   return 0;
 }

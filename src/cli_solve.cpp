@@ -1,7 +1,6 @@
 // `mawpf solve`: read map and scenario, run a solver, write the result file.
-#include <atomic>
 #include <iostream>
-#include <thread>
+#include <numeric>
 #include <memory>
 #include <set>
 #include <vector>
@@ -107,22 +106,11 @@ ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const
 
 // LB: the solver's own figure when it reports one (every solver of this
 // build has the start distances in its tables already), else computed here
-// one agent at a time on two threads, so at most two tables are alive.
+// on two threads with at most two tables alive.
 long long compute_lower_bound(const Instance& instance, const Stats& stats) {
   if (const std::string* reported = stats.find("soc_lb")) return std::stoll(*reported);
-  std::atomic<long long> sum{0};
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < instance.num_agents(); i = next++) {
-      DistanceTable table(*instance.model, instance.goals[i]);
-      sum += table.get(instance.starts[i]);
-    }
-  };
-  {
-    std::jthread helper(work);
-    work();
-  }
-  return sum;
+  const std::vector<int> distances = start_distances_low_memory(instance, 2);
+  return std::accumulate(distances.begin(), distances.end(), 0LL);
 }
 
 int run_solve(const SolveFlags& f, Streams io) {

@@ -86,6 +86,23 @@ void DistanceTables::warm_up(int threads, const Deadline& deadline) {
   work();
 }
 
+std::vector<int> start_distances_low_memory(const Instance& instance, int threads) {
+  std::vector<int> distances(instance.num_agents(), 0);
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < instance.num_agents(); i = next++) {
+      DistanceTable table(*instance.model, instance.goals[i]);
+      distances[i] = table.get(instance.starts[i]);
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+  }
+  return distances;
+}
+
 std::size_t DistanceTables::bytes() const {
   std::size_t total = 0;
   for (const auto& t : tables_) total += t ? t->bytes() : 0;

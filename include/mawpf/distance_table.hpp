@@ -46,6 +46,11 @@ class DistanceTable {
   std::deque<std::uint32_t> frontier_;
 };
 
+// c*_i of every agent, computed one table at a time per thread and dropped
+// right after (at most `threads` tables alive): for callers that need the
+// distances but not the tables (scenario generation, the result's soc_lb).
+std::vector<int> start_distances_low_memory(const Instance& instance, int threads);
+
 // One lazily created table per agent of an instance.
 class DistanceTables {
  public:
