@@ -128,7 +128,7 @@ def summarise(rows, out=sys.stdout, title="summary"):
 
 
 def cmd_run(args):
-    suite = load_suite(args.suite, args.maps_dir)
+    suite = load_suite(args.suite, args.maps_dir, args.seeds)
     if not (os.path.isfile(args.mawpf) and os.access(args.mawpf, os.X_OK)):
         raise SuiteError(f"mawpf binary {args.mawpf!r} not found or not executable (build it, or pass --mawpf)")
     missing = suite.missing_maps()
@@ -207,7 +207,7 @@ def cmd_run(args):
 
 
 def cmd_list(args):
-    suite = load_suite(args.suite, args.maps_dir)
+    suite = load_suite(args.suite, args.maps_dir, args.seeds)
     runs = select_shard(suite.runs, parse_shard(args.shard) if args.shard else None)
     if args.count:
         print(len(runs))
@@ -237,7 +237,7 @@ def cmd_merge(args):
     rows = list(merged.values())
     missing, extra = [], []
     if args.suite:
-        suite = load_suite(args.suite, args.maps_dir)
+        suite = load_suite(args.suite, args.maps_dir, args.seeds)
         ids = suite.by_id()
         order = {r.run_id: r.index for r in suite.runs}
         rows.sort(key=lambda r: order.get(r["run_id"], len(order)))
@@ -261,10 +261,20 @@ def cmd_merge(args):
 def cmd_summary(args):
     rows = read_latest(args.results)
     if args.suite:
-        ids = load_suite(args.suite, args.maps_dir).by_id()
+        ids = load_suite(args.suite, args.maps_dir, args.seeds).by_id()
         rows = [r for r in rows if r["run_id"] in ids]
     failures = summarise(rows)
     return 1 if failures else 0
+
+
+def positive_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: need a positive integer")
+    return value
 
 
 def main(argv=None):
@@ -275,6 +285,9 @@ def main(argv=None):
     def common(sp):
         sp.add_argument("--maps-dir", default=None,
                         help="folder of .map files (default: $MAWPF_MAPS, else ../shared/maps of the repo)")
+        sp.add_argument("--seeds", type=positive_int, metavar="N",
+                        help="only the first N seeds of every experiment (a slice of the protocol; "
+                             "a later run with a larger N adds the missing seeds)")
 
     r = sub.add_parser("run", help="run a suite (or one shard of it) into a JSONL file; resumes")
     r.add_argument("suite")

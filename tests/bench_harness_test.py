@@ -433,6 +433,23 @@ class HarnessTest(unittest.TestCase):
         self.assertIn("| map | agents | PP | PP restarts | crash | hang | tamper | HM |", md)
         self.assertIn("_no runs of these labels_", md)
 
+    def test_17_seed_slice_then_the_rest(self):
+        full = self.lines(self.plain)
+        p = self.bench("list", self.plain, "--seeds", "1", check=0)
+        first_seed = [ln for ln in p.stdout.splitlines() if ln]
+        self.assertEqual(first_seed, [rid for rid in full if "|s1|" in rid])
+        self.assertEqual(len(first_seed) * 3, len(full))
+        # a 1-seed slice, then the whole suite into the same file: only the other seeds run
+        o = os.path.join(self.tmp, "slice", "plain.jsonl")
+        self.bench("run", self.plain, "--seeds", "1", "-o", o, "-j", "2", check=0)
+        self.assertEqual(sorted(r["run_id"] for r in rows_of(o)), sorted(first_seed))
+        p = self.bench("run", self.plain, "-o", o, "-j", "2", check=0)
+        self.assertIn(f"{len(first_seed)} already in", p.stderr)
+        self.assertEqual(sorted(r["run_id"] for r in rows_of(o)), sorted(full))
+        bad = self.bench("list", self.plain, "--seeds", "0")
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("need a positive integer", bad.stderr)
+
 
 def rows_of_lenient(path):
     out = []

@@ -174,7 +174,7 @@ class Suite:
         return {r.run_id: r for r in self.runs}
 
 
-def load_suite(path, maps_dir=None):
+def load_suite(path, maps_dir=None, max_seeds=None):
     maps_dir = maps_dir or default_maps_dir()
     try:
         with open(path, "rb") as f:
@@ -209,7 +209,7 @@ def load_suite(path, maps_dir=None):
         cfg.update(exp)
         exp_name = exp.get("name", f"experiment{k + 1}" if len(experiments) > 1 else suite_name)
         where = f"{path}: experiment {exp_name!r}" if "experiment" in data else path
-        for run in _expand(where, suite_name, exp_name, cfg, suite_dir, maps_dir):
+        for run in _expand(where, suite_name, exp_name, cfg, suite_dir, maps_dir, max_seeds):
             if run.run_id in seen:  # experiments may overlap (a sweep that includes the default model)
                 continue
             seen[run.run_id] = exp_name
@@ -217,7 +217,7 @@ def load_suite(path, maps_dir=None):
     return Suite(suite_name, os.path.abspath(path), maps_dir, runs, report)
 
 
-def _expand(where, suite_name, exp_name, cfg, suite_dir, maps_dir):
+def _expand(where, suite_name, exp_name, cfg, suite_dir, maps_dir, max_seeds=None):
     if "maps" not in cfg:
         raise SuiteError(f"{where}: 'maps' is required")
     maps = _as_list(where, "maps", cfg["maps"], str)
@@ -234,6 +234,8 @@ def _expand(where, suite_name, exp_name, cfg, suite_dir, maps_dir):
         seeds = list(range(1, seeds + 1))
     else:
         seeds = _as_list(where, "seeds", seeds, int)
+    if max_seeds is not None:  # a slice of the protocol: the first N seeds, so a larger N later resumes it
+        seeds = seeds[:max_seeds]
     vmaxs = _as_list(where, "vmax", cfg["vmax"], int)
     trots = _as_list(where, "trot", cfg["trot"], int)
     followers = _as_list(where, "follower", cfg["follower"], str)
