@@ -18,6 +18,7 @@ import unittest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BENCH = os.path.join(ROOT, "scripts", "bench.py")
 PLOT = os.path.join(ROOT, "scripts", "plot.py")
+FINDINGS = os.path.join(ROOT, "scripts", "paper_findings.py")
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from mawpf_bench.suite import SuiteError, load_suite  # noqa: E402
 
@@ -449,6 +450,17 @@ class HarnessTest(unittest.TestCase):
         bad = self.bench("list", self.plain, "--seeds", "0")
         self.assertEqual(bad.returncode, 2)
         self.assertIn("need a positive integer", bad.stderr)
+
+    def test_18_paper_findings(self):
+        missing = os.path.join(self.tmp, "none.jsonl")
+        p = run(FINDINGS, "--paper", self.out, "--heatmap", self.out, "--ablation", missing, check=0)
+        # the tiny suite's Vmax=Trot=2/forbid rows: 2 counts x 2 seeds per label
+        self.assertIn("| PP | 4/4 | 1.000 |", p.stdout)
+        self.assertIn("| crash | 0/4 | 0.000 | 0/1 |", p.stdout)
+        self.assertIn("| open8 | 3 | 3 | <2 |", p.stdout)  # largest count: PP, PP restarts, crash
+        self.assertIn(f"_{missing}: no such file_", p.stdout)
+        empty = self.write("findings-empty.jsonl", "")
+        self.assertEqual(run(FINDINGS, "--paper", empty).returncode, 1)
 
 
 def rows_of_lenient(path):
