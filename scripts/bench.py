@@ -243,6 +243,10 @@ def cmd_merge(args):
         rows.sort(key=lambda r: order.get(r["run_id"], len(order)))
         missing = [r.run_id for r in suite.runs if r.run_id not in merged]
         extra = [rid for rid in merged if rid not in ids]
+        if args.drop_extra:  # e.g. runs of agent counts that a later version of the suite removed
+            rows = [r for r in rows if r["run_id"] in ids]
+    elif args.drop_extra:
+        raise SuiteError("merge: --drop-extra needs --suite")
     write_all(args.output, rows)
     eprint(f"merge: {len(rows)} runs from {len(args.inputs)} files into {args.output} "
            f"({duplicates} duplicate rows, {len(conflicts)} conflicts)")
@@ -250,7 +254,7 @@ def cmd_merge(args):
         eprint(f"merge: CONFLICT {rid}: {p1} has {outcome(r1)}, {p2} has {outcome(r2)}; kept {p2}'s")
     if args.suite:
         eprint(f"merge: suite {args.suite}: {len(suite.runs)} runs, {len(missing)} missing, "
-               f"{len(extra)} rows not in the suite (kept)")
+               f"{len(extra)} rows not in the suite ({'dropped' if args.drop_extra else 'kept'})")
         for rid in missing[:30]:
             eprint(f"merge: MISSING {rid}")
         if len(missing) > 30:
@@ -319,6 +323,7 @@ def main(argv=None):
     m.add_argument("output")
     m.add_argument("inputs", nargs="+")
     m.add_argument("--suite", help="report runs of this suite missing from the inputs")
+    m.add_argument("--drop-extra", action="store_true", help="with --suite: leave out rows of runs not in the suite")
     common(m)
     m.set_defaults(func=cmd_merge)
 

@@ -365,6 +365,15 @@ class HarnessTest(unittest.TestCase):
         self.assertIn("0 missing", p.stderr)
         ids = [r["run_id"] for r in rows_of(merged)]
         self.assertEqual(ids, full)  # suite order, each run once
+        # rows of runs a suite no longer has are kept, or dropped with --drop-extra
+        plus = os.path.join(self.tmp, "shards", "plus.jsonl")
+        self.bench("run", self.suite, "-o", plus, check=1)
+        p = self.bench("merge", merged + ".k", *outs, plus, "--suite", self.plain, check=0)
+        self.assertIn("rows not in the suite (kept)", p.stderr)
+        self.assertGreater(len(rows_of(merged + ".k")), len(full))
+        p = self.bench("merge", merged + ".d", *outs, plus, "--suite", self.plain, "--drop-extra", check=0)
+        self.assertIn("rows not in the suite (dropped)", p.stderr)
+        self.assertEqual([r["run_id"] for r in rows_of(merged + ".d")], full)
         # one shard alone: the merge names what is missing
         p = self.bench("merge", merged + ".half", outs[0], "--suite", self.plain, check=1)
         self.assertIn("MISSING", p.stderr)
