@@ -439,47 +439,51 @@ def main(argv=None):
                   "unsolved in every figure and table.")
     md.append("")
 
-    md.append(f"### Success rate, runtime and SoC/LB per map ({model_text})\n")
+    empty = []  # titles of the sections without runs: one line at the end, not empty sections
+
+    def section(title, body):
+        if body:
+            md.append(f"### {title}\n")
+            md.extend(body)
+        else:
+            empty.append(title)
+
+    body = []
     if main_rows:
         if figs:
-            grid = figs.per_map(main_rows, main_labels)
-            md.append(f"![per-map results]({grid})\n")
+            body.append(f"![per-map results]({figs.per_map(main_rows, main_labels)})\n")
             figs.cactus(main_rows, main_labels)
-            md.append("![cactus plot](cactus.png)\n")
-        md.append(md_summary(main_rows, main_labels))
-    else:
-        md.append("_no runs of these labels with this model_\n")
+            body.append("![cactus plot](cactus.png)\n")
+        body.append(md_summary(main_rows, main_labels))
+    section(f"Success rate, runtime and SoC/LB per map ({model_text})", body)
 
-    md.append(f"### Heatmaps over Vmax x Trot ({heat_label})\n")
-    names = figs.heatmaps(rows, heat_label) if figs else []
+    body = []
     heat_rows = heatmap_rows(rows, heat_label)
-    if not heat_rows:
-        md.append(f"_no {heat_label!r} runs with at least two (Vmax, Trot) combinations_\n")
-    for n in names:
-        md.append(f"![{n}]({n})\n")
     if heat_rows:
-        md.append("| map | follower | agents | Vmax | Trot | solved | median runtime [ms] | mean SoC/LB |")
-        md.append("|---|---|---:|---:|---:|---:|---:|---:|")
+        body = [f"![{n}]({n})\n" for n in (figs.heatmaps(rows, heat_label) if figs else [])]
+        body.append("| map | follower | agents | Vmax | Trot | solved | median runtime [ms] | mean SoC/LB |")
+        body.append("|---|---|---:|---:|---:|---:|---:|---:|")
         for (m, f, n, v, t), g in sorted(group(heat_rows, "map", "follower", "agents", "vmax", "trot").items()):
             a = aggregate(g)
-            md.append(f"| {m} | {f} | {n} | {v} | {t} | {a['solved']}/{a['runs']} | "
-                      f"{fmt(a['runtime'] * 1000, '.1f')} | {fmt(a['quality'], '.3f')} |")
-        md.append("")
+            body.append(f"| {m} | {f} | {n} | {v} | {t} | {a['solved']}/{a['runs']} | "
+                        f"{fmt(a['runtime'] * 1000, '.1f')} | {fmt(a['quality'], '.3f')} |")
+        body.append("")
+    section(f"Heatmaps over Vmax x Trot ({heat_label})", body)
 
-    md.append(f"### Ablation ({', '.join(abl_labels)})\n")
-    if len(abl_present) >= 1 and abl_rows:
+    body = []
+    if abl_present and abl_rows:
         if figs:
-            md.append(f"![ablation]({figs.ablation(abl_rows, abl_present)})\n")
-        md.append(md_ablation(abl_rows, abl_present))
-    else:
-        md.append("_no runs of these labels_\n")
+            body.append(f"![ablation]({figs.ablation(abl_rows, abl_present)})\n")
+        body.append(md_ablation(abl_rows, abl_present))
+    section(f"Ablation ({', '.join(abl_labels)})", body)
 
     for t in tables:
-        md.append(f"### {t['title']}\n")
         trows = label_rows(model_rows, t["labels"])
         if t.get("map"):
             trows = [r for r in trows if r["map"] == t["map"]]
-        md.append(md_success_table(trows, t["labels"]) if trows else "_no runs of these labels_\n")
+        section(t["title"], [md_success_table(trows, t["labels"])] if trows else [])
+    if empty:
+        md.append("_No runs in these files for: " + "; ".join(empty) + "._")
 
     with open(os.path.join(args.out, "results.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(md).rstrip() + "\n")

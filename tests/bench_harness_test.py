@@ -441,7 +441,10 @@ class HarnessTest(unittest.TestCase):
         self.assertEqual(os.listdir(d), ["results.md"])
         md = read_text(os.path.join(d, "results.md"))
         self.assertIn("| map | agents | PP | PP restarts | crash | hang | tamper | HM |", md)
-        self.assertIn("_no runs of these labels_", md)
+        self.assertIn("_No runs in these files for: Heatmaps over Vmax x Trot (LaCAM L=6); Ablation (All, "
+                      "-Division sort, -Pruning); Success rate: classic vs multi-step PIBT; Success rate: "
+                      "macro-successor vs rolling horizon (LaCAM, L=6)._", md)
+        self.assertNotIn("### Ablation", md)
 
     def test_17_seed_slice_then_the_rest(self):
         full = self.lines(self.plain)
