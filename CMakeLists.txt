@@ -61,7 +61,13 @@ if(MAWPF_BUILD_TESTS)
   add_dependencies(mawpf_tests mawpf)
   gtest_discover_tests(mawpf_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "MAWPF_MAPS=${CMAKE_SOURCE_DIR}/../shared/maps")
-  add_test(NAME bench_harness COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/bench_harness_test.py --mawpf $<TARGET_FILE:mawpf>)
+  # Under ASan the harness's default address-space cap (RLIMIT_AS) would kill every solve at
+  # startup (the shadow memory is reserved address space): the sanitized runs go uncapped.
+  set(MAWPF_HARNESS_ARGS --mawpf $<TARGET_FILE:mawpf>)
+  if(MAWPF_SANITIZE)
+    list(APPEND MAWPF_HARNESS_ARGS --mem-cap 0)
+  endif()
+  add_test(NAME bench_harness COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/bench_harness_test.py ${MAWPF_HARNESS_ARGS})
 
   # The viewer in real headless Chromium (tests/viewer/): registered when node,
   # npm and Debian's /usr/bin/chromium are there (scripts/install-deps.sh

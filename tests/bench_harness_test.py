@@ -23,6 +23,10 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from mawpf_bench.suite import SuiteError, load_suite  # noqa: E402
 
 MAWPF = os.environ.get("MAWPF_BIN") or os.path.join(ROOT, "build", "mawpf")
+# --mem-cap MIB: the cap of every run whose test does not check the cap itself. A sanitizer build
+# passes 0: AddressSanitizer reserves terabytes of shadow address space, so any RLIMIT_AS cap kills
+# the solver at startup.
+MEM_CAP = None
 
 WRAPPER = r"""#!/bin/bash
 # test double of mawpf: delegates to the real binary, misbehaves on the test-only --x-* flags
@@ -178,10 +182,12 @@ class HarnessTest(unittest.TestCase):
         return path
 
     @classmethod
-    def bench(cls, *args, check=None, mawpf=None):
+    def bench(cls, *args, check=None, mawpf=None, suite_cap=False):
         extra = ["--maps-dir", cls.maps]
         if args[0] == "run":
             extra += ["--mawpf", mawpf or cls.fake]
+            if MEM_CAP is not None and not suite_cap and "--mem-cap" not in args:
+                extra += ["--mem-cap", MEM_CAP]
         return run(BENCH, *args, *extra, check=check)
 
     def lines(self, suite, shard=None):
@@ -307,7 +313,7 @@ class HarnessTest(unittest.TestCase):
         oom = self.write("oom.toml", 'maps = ["open8"]\nagents = [2]\nmem_cap_mib = 300\n'
                                      '[[solvers]]\nlabel = "oom"\nsolver = "pp"\noptions = ["--x-oom"]\n')
         out = os.path.join(self.tmp, "oom.jsonl")
-        self.bench("run", oom, "-o", out, check=1)
+        self.bench("run", oom, "-o", out, check=1, suite_cap=True)
         self.assertEqual(rows_of(out)[0]["status"], "oom")
         out2 = os.path.join(self.tmp, "nocap.jsonl")
         self.bench("run", oom, "-o", out2, "--mem-cap", "0", check=0)
@@ -397,7 +403,7 @@ class HarnessTest(unittest.TestCase):
         os.makedirs(d)
         cmd = ["parallel", "--will-cite", "-j", "3", sys.executable, BENCH, "run", self.plain, "--shard", "{}/3",
                "-o", os.path.join(d, "shard{}.jsonl"), "--maps-dir", self.maps, "--mawpf", self.fake,
-               ":::", "1", "2", "3"]
+               *(["--mem-cap", MEM_CAP] if MEM_CAP is not None else []), ":::", "1", "2", "3"]
         p = subprocess.run(cmd, capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stderr)
         shards = [os.path.join(d, f"shard{i}.jsonl") for i in (1, 2, 3)]
@@ -494,6 +500,8 @@ if __name__ == "__main__":
             MAWPF = next(args)
         elif a.startswith("--mawpf="):
             MAWPF = a.split("=", 1)[1]
+        elif a == "--mem-cap":
+            MEM_CAP = next(args)
         else:
             argv.append(a)
     unittest.main(argv=argv, verbosity=2)
