@@ -28,6 +28,11 @@ MAWPF = os.environ.get("MAWPF_BIN") or os.path.join(ROOT, "build", "mawpf")
 # the solver at startup.
 MEM_CAP = None
 
+
+def mem_cap_args(args=()):
+    """--mem-cap MEM_CAP for a `bench.py run` command line that does not set a cap itself."""
+    return ["--mem-cap", MEM_CAP] if MEM_CAP is not None and "--mem-cap" not in args else []
+
 WRAPPER = r"""#!/bin/bash
 # test double of mawpf: delegates to the real binary, misbehaves on the test-only --x-* flags
 REAL="@REAL@"
@@ -186,8 +191,8 @@ class HarnessTest(unittest.TestCase):
         extra = ["--maps-dir", cls.maps]
         if args[0] == "run":
             extra += ["--mawpf", mawpf or cls.fake]
-            if MEM_CAP is not None and not suite_cap and "--mem-cap" not in args:
-                extra += ["--mem-cap", MEM_CAP]
+            if not suite_cap:
+                extra += mem_cap_args(args)
         return run(BENCH, *args, *extra, check=check)
 
     def lines(self, suite, shard=None):
@@ -403,7 +408,7 @@ class HarnessTest(unittest.TestCase):
         os.makedirs(d)
         cmd = ["parallel", "--will-cite", "-j", "3", sys.executable, BENCH, "run", self.plain, "--shard", "{}/3",
                "-o", os.path.join(d, "shard{}.jsonl"), "--maps-dir", self.maps, "--mawpf", self.fake,
-               *(["--mem-cap", MEM_CAP] if MEM_CAP is not None else []), ":::", "1", "2", "3"]
+               *mem_cap_args(), ":::", "1", "2", "3"]
         p = subprocess.run(cmd, capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stderr)
         shards = [os.path.join(d, f"shard{i}.jsonl") for i in (1, 2, 3)]
