@@ -25,9 +25,11 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # One library holds everything; apps/ is a thin main. Sources are globbed so
 # that a new module is one new .cpp/.hpp pair and one test file beside it.
-file(GLOB MAWPF_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE MAWPF_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(mawpf_lib STATIC ${MAWPF_SOURCES})
-target_include_directories(mawpf_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+# include/mawpf/ is the public API; src/ holds the private headers (solver
+# internals, CLI helpers), visible to the library and to its tests and benches.
+target_include_directories(mawpf_lib PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(mawpf_lib PUBLIC CLI11::CLI11 Threads::Threads nlohmann_json::nlohmann_json)
 
 # The plan viewer's HTML/CSS/JS (viewer/) is compiled into the library as raw
@@ -54,6 +56,7 @@ if(MAWPF_BUILD_TESTS)
   file(GLOB MAWPF_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
   add_executable(mawpf_tests ${MAWPF_TESTS})
   target_link_libraries(mawpf_tests PRIVATE mawpf_lib GTest::gtest GTest::gtest_main)
+  target_include_directories(mawpf_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_compile_definitions(mawpf_tests PRIVATE
     MAWPF_MAPS_DIR="${CMAKE_SOURCE_DIR}/../shared/maps"
     MAWPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -91,5 +94,6 @@ if(MAWPF_BUILD_BENCH)
     get_filename_component(bench_name ${bench_src} NAME_WE)
     add_executable(${bench_name} ${bench_src})
     target_link_libraries(${bench_name} PRIVATE mawpf_lib benchmark::benchmark)
+    target_include_directories(${bench_name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
   endforeach()
 endif()

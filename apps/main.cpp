@@ -1,4 +1,4 @@
 // Thin entry point: all behaviour lives in the library (src/cli_*.cpp).
-#include "mawpf/cli.hpp"
+#include "mawpf/cli/cli.hpp"
 
 int main(int argc, char** argv) { return mawpf::cli::run(argc, argv); }

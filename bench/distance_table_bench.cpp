@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "mawpf/distance_table.hpp"
-#include "mawpf/scenario.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/io/scenario.hpp"
 
 namespace {
 

@@ -10,10 +10,10 @@
 #include <memory>
 #include <string>
 
-#include "mawpf/horizon_paths.hpp"
-#include "mawpf/lacam.hpp"
-#include "mawpf/pibt.hpp"
-#include "mawpf/scenario.hpp"
+#include "solvers/pibt/horizon_paths.hpp"
+#include "mawpf/solvers/lacam.hpp"
+#include "solvers/pibt/pibt_generator.hpp"
+#include "mawpf/io/scenario.hpp"
 
 namespace {
 

@@ -1,13 +1,13 @@
 // The command line end to end, in process: exit codes of SPEC 7 and the
 // one-line error for each kind of bad input.
-#include "mawpf/cli.hpp"
+#include "mawpf/cli/cli.hpp"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include "mawpf/grid.hpp"
-#include "mawpf/result_io.hpp"
+#include "mawpf/model/grid.hpp"
+#include "mawpf/io/result_io.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

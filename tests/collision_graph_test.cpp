@@ -1,13 +1,13 @@
 // Pairwise collisions of SPEC 4 (both follower modes, goal-holds), the
 // collision graph and the path pool, cross-checked against the validator.
-#include "mawpf/collision_graph.hpp"
+#include "solvers/lns2/collision_graph.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "mawpf/instance.hpp"
-#include "mawpf/validator.hpp"
+#include "mawpf/model/instance.hpp"
+#include "mawpf/validate/validator.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

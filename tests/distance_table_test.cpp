@@ -1,11 +1,11 @@
-#include "mawpf/distance_table.hpp"
+#include "mawpf/search/distance_table.hpp"
 
 #include <gtest/gtest.h>
 
 #include <queue>
 #include <unordered_map>
 
-#include "mawpf/scenario.hpp"
+#include "mawpf/io/scenario.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

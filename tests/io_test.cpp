@@ -2,9 +2,9 @@
 // InputError whose message names file, line and fault.
 #include <gtest/gtest.h>
 
-#include "mawpf/error.hpp"
-#include "mawpf/result_io.hpp"
-#include "mawpf/scenario.hpp"
+#include "mawpf/util/error.hpp"
+#include "mawpf/io/result_io.hpp"
+#include "mawpf/io/scenario.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

@@ -1,13 +1,13 @@
-#include "mawpf/lacam.hpp"
+#include "mawpf/solvers/lacam.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <utility>
 
-#include "mawpf/pibt.hpp"
-#include "mawpf/scenario.hpp"
-#include "mawpf/validator.hpp"
+#include "solvers/pibt/pibt_generator.hpp"
+#include "mawpf/io/scenario.hpp"
+#include "mawpf/validate/validator.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

@@ -1,6 +1,6 @@
 // LNS2: the soft space-time A*, the neighbourhoods and adaptive weights, and
 // the solver end to end (every plan through the validator).
-#include "mawpf/lns2.hpp"
+#include "mawpf/solvers/lns2.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,16 +8,16 @@
 #include <random>
 #include <sstream>
 
-#include "mawpf/cli.hpp"
-#include "mawpf/collision_graph.hpp"
-#include "mawpf/distance_table.hpp"
-#include "mawpf/lns_neighborhood.hpp"
-#include "mawpf/pp.hpp"
-#include "mawpf/reservation_table.hpp"
-#include "mawpf/scenario.hpp"
-#include "mawpf/soft_astar.hpp"
-#include "mawpf/space_time_astar.hpp"
-#include "mawpf/validator.hpp"
+#include "mawpf/cli/cli.hpp"
+#include "solvers/lns2/collision_graph.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "solvers/lns2/lns_neighborhood.hpp"
+#include "mawpf/solvers/pp.hpp"
+#include "mawpf/search/reservation_table.hpp"
+#include "mawpf/io/scenario.hpp"
+#include "solvers/lns2/soft_astar.hpp"
+#include "mawpf/search/space_time_astar.hpp"
+#include "mawpf/validate/validator.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

@@ -1,4 +1,4 @@
-#include "mawpf/motion_model.hpp"
+#include "mawpf/model/motion_model.hpp"
 
 #include <gtest/gtest.h>
 

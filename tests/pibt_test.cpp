@@ -1,4 +1,4 @@
-#include "mawpf/pibt.hpp"
+#include "solvers/pibt/pibt_generator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <set>
 #include <utility>
 
-#include "mawpf/horizon_paths.hpp"
-#include "mawpf/horizon_reservation.hpp"
-#include "mawpf/scenario.hpp"
-#include "mawpf/validator.hpp"
+#include "solvers/pibt/horizon_paths.hpp"
+#include "solvers/pibt/horizon_reservation.hpp"
+#include "mawpf/io/scenario.hpp"
+#include "mawpf/validate/validator.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

@@ -1,15 +1,15 @@
 // Plan exports (JSON, mapf-visualizer), the viewer page and its embedded
 // data, and the `view` / `export` subcommands end to end.
-#include "mawpf/plan_export.hpp"
+#include "mawpf/io/plan_export.hpp"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "mawpf/cli.hpp"
-#include "mawpf/error.hpp"
-#include "mawpf/instance.hpp"
+#include "mawpf/cli/cli.hpp"
+#include "mawpf/util/error.hpp"
+#include "mawpf/model/instance.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

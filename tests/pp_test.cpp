@@ -1,4 +1,4 @@
-#include "mawpf/pp.hpp"
+#include "mawpf/solvers/pp.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,11 @@
 #include <numeric>
 #include <string>
 
-#include "mawpf/distance_table.hpp"
-#include "mawpf/grid.hpp"
-#include "mawpf/instance.hpp"
-#include "mawpf/scenario.hpp"
-#include "mawpf/validator.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/model/grid.hpp"
+#include "mawpf/model/instance.hpp"
+#include "mawpf/io/scenario.hpp"
+#include "mawpf/validate/validator.hpp"
 
 namespace mawpf {
 namespace {

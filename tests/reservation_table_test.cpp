@@ -1,11 +1,11 @@
-#include "mawpf/reservation_table.hpp"
+#include "mawpf/search/reservation_table.hpp"
 
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <string>
 
-#include "mawpf/grid.hpp"
+#include "mawpf/model/grid.hpp"
 
 namespace mawpf {
 namespace {

@@ -10,11 +10,11 @@
 #include <unistd.h>
 #include <vector>
 
-#include "mawpf/cli.hpp"
-#include "mawpf/grid.hpp"
-#include "mawpf/instance.hpp"
-#include "mawpf/solver.hpp"
-#include "mawpf/validator.hpp"
+#include "mawpf/cli/cli.hpp"
+#include "mawpf/model/grid.hpp"
+#include "mawpf/model/instance.hpp"
+#include "mawpf/solvers/solver.hpp"
+#include "mawpf/validate/validator.hpp"
 
 namespace mawpf::testing {
 

@@ -2,7 +2,7 @@
 // tiny hand-made plan, plus a cross-check of the validator's own step rules
 // against the MotionModel's successor generation (two independent readings
 // of SPEC 3 must agree).
-#include "mawpf/validator.hpp"
+#include "mawpf/validate/validator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <set>
 #include <string>
 
-#include "mawpf/grid.hpp"
-#include "mawpf/instance.hpp"
-#include "mawpf/result_io.hpp"
+#include "mawpf/model/grid.hpp"
+#include "mawpf/model/instance.hpp"
+#include "mawpf/io/result_io.hpp"
 
 namespace mawpf {
 namespace {

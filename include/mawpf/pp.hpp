@@ -1,9 +1,0 @@
-#pragma once
-// Prioritized Planning for MAWPF (paper section "Prioritized Planning").
-#include "mawpf/solver.hpp"
-
-namespace mawpf::pp {
-
-Result solve(const Instance& instance, const SolveOptions& options);
-
-}  // namespace mawpf::pp

@@ -1,0 +1,74 @@
+#pragma once
+// Exact single-agent distances to a goal state in the MAWPF state graph, by a
+// backward breadth-first search over reversed transitions (SPEC 5). The search
+// is lazy: it runs only as far as the queried states need, and resumes later.
+//
+// Memory: one uint16_t per state of the dense state index (passable cells x
+// states per cell), i.e. 2 bytes per state, plus the BFS frontier, which is
+// released when the search completes. 1000 agents on warehouse-20-40-10-2-2
+// (620,096 states at Vmax=2, Trot=2) cost 1000 x 1.24 MB = 1.24 GB.
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "mawpf/util/deadline.hpp"
+#include "mawpf/model/instance.hpp"
+#include "mawpf/model/motion_model.hpp"
+
+namespace mawpf {
+
+class DistanceTable {
+ public:
+  static constexpr std::uint16_t kUnreachable = 0xFFFF;
+
+  // `model` is not owned and must outlive the table.
+  DistanceTable(const MotionModel& model, const AgentState& goal);
+
+  // Steps from `s` to the goal state; kUnreachable when there is no path.
+  std::uint16_t get(const AgentState& s);
+  std::uint16_t get_index(std::uint32_t state_index);
+  // Runs the backward search to the end.
+  void complete();
+  bool is_complete() const { return frontier_.empty(); }
+  std::size_t bytes() const;
+  const AgentState& goal() const { return goal_; }
+
+ private:
+  void expand_one();
+
+  const MotionModel* model_;
+  AgentState goal_;
+  std::vector<std::uint16_t> dist_;
+  // A deque frees its blocks as they drain, so the queue stays the size of
+  // the BFS frontier, not of the table (a vector with a head index measured
+  // no faster under callgrind).
+  std::deque<std::uint32_t> frontier_;
+};
+
+// c*_i of every agent, computed one table at a time per thread and dropped
+// right after (at most `threads` tables alive): for callers that need the
+// distances but not the tables (scenario generation, the result's soc_lb).
+std::vector<int> start_distances_low_memory(const Instance& instance, int threads);
+
+// One lazily created table per agent of an instance.
+class DistanceTables {
+ public:
+  explicit DistanceTables(const Instance& instance);
+  DistanceTable& agent(int i);
+  std::uint16_t get(int i, const AgentState& s) { return agent(i).get(s); }
+  // c*_i for every agent (from its start); kUnreachable entries mean no path.
+  std::vector<int> start_distances();
+  long long lower_bound();  // LB = sum of c*_i
+  // Creates every agent's table and runs each search until its start state is
+  // labelled, on `threads` threads (tables are independent, so this is the one
+  // place where they are built concurrently). Stops early past the deadline.
+  void warm_up(int threads, const Deadline& deadline);
+  std::size_t bytes() const;
+
+ private:
+  const Instance* instance_;
+  std::vector<std::unique_ptr<DistanceTable>> tables_;
+};
+
+}  // namespace mawpf

@@ -1,0 +1,124 @@
+#pragma once
+// Time-indexed reservation of the cells that planned agents use (SPEC 4), for
+// prioritized planning and other solvers that plan one agent against others.
+//
+// Step t is the transition Q_t -> Q_{t+1}. For every reserved step the table
+// records, per cell, which agents *enter* it (Entered_j of SPEC 4: the swept
+// cells except the start cell when the agent changes cell, else its cell) and
+// which agents *depart* from it (the start cell of a step that changes cell).
+// Entered plus departed is exactly Swept_j, so one representation answers both
+// follower modes: forbid tests swept-vs-swept, allow tests entered-vs-entered
+// and swaps. After its path ends at T_j an agent holds its goal cell forever
+// ("goal-hold"): it sweeps and enters that cell at every step t >= T_j.
+//
+// Storage is a hash map keyed by (t, cell), so memory grows with the reserved
+// cells, not with horizon x map size. Each slot keeps a count and the sum of
+// the agent ids: when the count is 1 the sum is the owner, which is all a
+// query needs to tell "another agent" from "this agent". Several agents may
+// reserve the same slot (soft planners such as LNS2 do); queries then stay
+// conservative, never reporting a collision-free step as free.
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+#include "mawpf/model/motion_model.hpp"
+#include "mawpf/model/state.hpp"
+
+namespace mawpf {
+
+class ReservationTable {
+ public:
+  static constexpr int kNever = std::numeric_limits<int>::max();
+
+  // `model` is not owned and must outlive the table; its follower mode
+  // decides what a collision is.
+  explicit ReservationTable(const MotionModel& model);
+
+  // Reserves agent `agent`'s path Q_0..Q_T (its states at times 0..T, one step
+  // between consecutive states) and its goal-hold of Q_T's cell from step T.
+  // An empty path reserves nothing.
+  void reserve_path(int agent, const Path& path);
+  // Undoes reserve_path for the same agent and path.
+  void remove_path(int agent, const Path& path);
+  void clear();
+
+  // True when `agent` may take the step from -> to at step t without
+  // colliding with any other agent's reservation (own reservations ignored).
+  bool is_step_free(int agent, int t, const AgentState& from, const AgentState& to) const;
+  // Number of collisions of that step with other agents: one per conflicting
+  // cell (and one per swap). Zero exactly when is_step_free.
+  int count_conflicts(int agent, int t, const AgentState& from, const AgentState& to) const;
+
+  // Last step at which any reserved path (any agent, goal-holds excluded)
+  // sweeps `cell`; -1 when none does.
+  int last_reserved_step(int cell) const;
+  // Earliest time T at which `agent` may end at `cell` and hold it forever
+  // without a later reservation crossing it; kNever when another agent holds
+  // the cell as its goal. Assumes the agent's own path is not in the table.
+  int earliest_hold_time(int agent, int cell) const;
+  // Agent holding `cell` as its goal (-1 if none) and the step it starts.
+  int goal_holder(int cell) const { return holds_[cell].agent; }
+  int goal_hold_start(int cell) const { return holds_[cell].from; }
+
+  // Last step with any reservation or goal-hold start; -1 when empty. From
+  // step max_time() + 1 on, the table is the same at every step.
+  int max_time() const;
+  std::size_t num_entries() const { return slots_.size(); }
+
+ private:
+  // Count and id-sum of the agents using one (t, cell) in one role.
+  struct Slot {
+    std::int32_t count = 0;
+    std::int64_t agent_sum = 0;
+    bool used_by_other(int agent) const { return count > 1 || (count == 1 && agent_sum != agent); }
+    // An agent that is not the unique user; -1 when unknown or none.
+    int single_other(int agent) const {
+      return (count == 1 && agent_sum != agent) ? static_cast<int>(agent_sum) : -1;
+    }
+  };
+  struct CellSlots {
+    Slot entered;
+    Slot departed;
+    bool empty() const { return entered.count == 0 && departed.count == 0; }
+  };
+  struct Hold {
+    int agent = -1;
+    int from = kNever;
+  };
+  struct KeyHash {
+    std::size_t operator()(std::uint64_t key) const noexcept {
+      key ^= key >> 33;
+      key *= 0xff51afd7ed558ccdULL;
+      key ^= key >> 33;
+      return static_cast<std::size_t>(key);
+    }
+  };
+  static std::uint64_t key(int t, int cell) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(t)) << 32) |
+           static_cast<std::uint32_t>(cell);
+  }
+
+  const CellSlots* find(int t, int cell) const;
+  // Adds `delta` (+1 or -1) of `agent` to every slot of one step.
+  void update_step(int agent, int t, const AgentState& from, const AgentState& to, int delta);
+  void update_slot(int agent, int t, int cell, bool entered, int delta);
+  void set_hold(int agent, int cell, int from, bool add);
+  // Visits each collision of one step; stops when `on_conflict` returns false.
+  template <class F>
+  void visit_conflicts(int agent, int t, const AgentState& from, const AgentState& to,
+                       F&& on_conflict) const;
+  bool held_by_other(int agent, int t, int cell) const {
+    const Hold& h = holds_[cell];
+    return h.agent >= 0 && h.agent != agent && t >= h.from;
+  }
+
+  const MotionModel* model_;
+  std::unordered_map<std::uint64_t, CellSlots, KeyHash> slots_;
+  std::vector<Hold> holds_;             // per cell
+  std::vector<int> last_step_;          // per cell: last step with a slot, -1 if none
+  std::vector<int> entries_per_step_;   // number of (cell, role) uses per step
+  std::vector<int> hold_starts_;        // one entry per active goal-hold
+};
+
+}  // namespace mawpf

@@ -1,0 +1,39 @@
+#pragma once
+// Single-agent space-time A* on the MAWPF state graph (paper: "Prioritized
+// Planning"): nodes are (state, t), every edge is one legal step (SPEC 3),
+// g = t, h = exact single-agent distance to the goal, and each step must be
+// free in a ReservationTable of already planned agents (SPEC 4). The path
+// found ends at the goal state at the first time t from which the agent can
+// hold its goal forever, so it never blocks a reservation made before it.
+//
+// The search is finite: after step T_static = table.max_time() + 1 the
+// reservations no longer change with t, so nodes with t >= T_static are merged
+// per state. A goal that cannot be reached thus ends the search with kNoPath.
+#include <cstdint>
+
+#include "mawpf/util/deadline.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/model/motion_model.hpp"
+#include "mawpf/search/reservation_table.hpp"
+#include "mawpf/model/state.hpp"
+
+namespace mawpf {
+
+enum class AStarStatus : std::uint8_t { kFound, kNoPath, kTimeout };
+
+struct AStarResult {
+  AStarStatus status = AStarStatus::kNoPath;
+  Path path;  // Q_0 .. Q_T of the agent when found (Q_0 = start, Q_T = goal)
+  std::int64_t expansions = 0;
+  std::int64_t generated = 0;
+};
+
+// Plans `agent` from `start` (time 0) to `to_goal.goal()` against `table`,
+// which must not hold the agent's own path. `to_goal` is the agent's distance
+// table (lazily extended by the search). Checks `deadline` every 1024
+// expansions and returns kTimeout once it has expired.
+AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
+                             const ReservationTable& table, int agent, const AgentState& start,
+                             const Deadline& deadline);
+
+}  // namespace mawpf

@@ -1,0 +1,51 @@
+#pragma once
+// The one solver interface: Result solve(const Instance&, const SolveOptions&).
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mawpf/util/deadline.hpp"
+#include "mawpf/model/instance.hpp"
+#include "mawpf/solvers/solver_params.hpp"
+
+namespace mawpf {
+
+struct SolveOptions {
+  Deadline deadline;
+  std::uint64_t seed = 0;
+  int verbosity = 0;
+  SolverParams params;
+};
+
+enum class SolveStatus : std::uint8_t {
+  kSolved,       // plan is a solution
+  kTimeout,      // deadline reached first
+  kUnsolvable,   // search space exhausted: proven no solution (complete solvers)
+  kFailed,       // incomplete solver gave up before the deadline
+};
+std::string to_string(SolveStatus status);
+
+// Extra key=value lines for the result file, in insertion order.
+class Stats {
+ public:
+  void set(const std::string& key, const std::string& value);
+  void set(const std::string& key, long long value) { set(key, std::to_string(value)); }
+  void set(const std::string& key, double value);
+  const std::vector<std::pair<std::string, std::string>>& entries() const { return entries_; }
+  const std::string* find(const std::string& key) const;
+
+ private:
+  std::vector<std::pair<std::string, std::string>> entries_;
+};
+
+struct Result {
+  std::vector<Config> plan;  // Q_0 .. Q_k when solved, else empty
+  SolveStatus status = SolveStatus::kFailed;
+  Stats stats;
+};
+
+// Per-agent cost: least t with Q_t'[i] = G[i] for all t' >= t (SPEC 5).
+std::vector<int> agent_costs(const std::vector<Config>& plan, const Config& goals);
+
+}  // namespace mawpf

@@ -1,0 +1,59 @@
+#include "mawpf/cli/cli.hpp"
+
+#include <iostream>
+
+#include "cli/cli_internal.hpp"
+#include "mawpf/util/error.hpp"
+
+namespace mawpf::cli {
+
+int run(int argc, char** argv) { return run(argc, argv, std::cout, std::cerr); }
+
+int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"mawpf: multi-agent warehouse pathfinding for differential-drive AGVs"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "mawpf 0.1.0");
+  CLI::App* gen = app.add_subcommand("gen", "generate a random instance (scenario file)");
+  CLI::App* solve = app.add_subcommand("solve", "solve an instance and write a result file");
+  CLI::App* validate = app.add_subcommand("validate", "check a result file against the model");
+  CLI::App* view = app.add_subcommand("view", "write a self-contained HTML viewer of a result file");
+  CLI::App* exporter = app.add_subcommand("export", "export a plan as JSON or for mapf-visualizer");
+  const Action gen_action = add_gen(*gen);
+  const Action solve_action = add_solve(*solve);
+  const Action validate_action = add_validate(*validate);
+  const Action view_action = add_view(*view);
+  const Action export_action = add_export(*exporter);
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "gen" && std::string(argv[1]) != "solve" &&
+      std::string(argv[1]) != "validate" && std::string(argv[1]) != "view" && std::string(argv[1]) != "export") {
+    err << "error: unknown command '" << argv[1] << "' (commands: gen, solve, validate, view, export)\n";
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version: CLI11 prints the right page
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    // One line: CLI11 messages are single sentences.
+    err << "error: " << e.what() << " (see mawpf --help)\n";
+    return 2;
+  }
+  const Streams streams{out, err};
+  try {
+    if (gen->parsed()) return gen_action(streams);
+    if (solve->parsed()) return solve_action(streams);
+    if (view->parsed()) return view_action(streams);
+    if (exporter->parsed()) return export_action(streams);
+    return validate_action(streams);
+  } catch (const InputError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const UsageError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    err << "error: out of memory\n";
+    return 2;
+  }
+}
+
+}  // namespace mawpf::cli

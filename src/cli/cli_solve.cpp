@@ -1,0 +1,182 @@
+// `mawpf solve`: read map and scenario, run a solver, write the result file.
+#include <iostream>
+#include <numeric>
+#include <memory>
+#include <set>
+#include <vector>
+
+#include "cli/cli_common.hpp"
+#include "cli/cli_internal.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/io/result_io.hpp"
+#include "mawpf/io/scenario.hpp"
+#include "mawpf/solvers/registry.hpp"
+#include "mawpf/validate/validator.hpp"
+
+namespace mawpf::cli {
+
+namespace {
+
+struct SolveFlags {
+  std::string map, scen, output = "result.txt", solver = "lacam", pibt_variant = "multistep";
+  int agents = 0;
+  double seconds = 10.0;
+  std::uint64_t seed = 0;
+  int verbosity = 0;
+  ModelFlags model;
+  SolverParams params;
+  bool no_prune = false, no_division_sort = false;
+  // Flags that belong to some solvers only: giving one to another solver is an error.
+  std::vector<std::pair<CLI::Option*, std::set<std::string>>> solver_flags;
+};
+
+void add_solver_flags(CLI::App& app, SolveFlags& f) {
+  const std::set<std::string> pibt_like = {"pibt", "lacam"};
+  auto bind = [&](CLI::Option* opt, std::set<std::string> solvers) { f.solver_flags.push_back({opt, solvers}); };
+  bind(app.add_flag("--pp-restarts", f.params.pp.restarts,
+                    "pp: on failure retry with a random priority order until the time limit"),
+       {"pp"});
+  bind(app.add_option("--horizon", f.params.pibt.horizon, "pibt/lacam: horizon L of PIBT for MAWPF")
+           ->capture_default_str()
+           ->check(CLI::Range(1, 32)),
+       pibt_like);
+  bind(app.add_flag("--no-prune", f.no_prune, "pibt/lacam: keep all candidate paths"), pibt_like);
+  bind(app.add_flag("--no-division-sort", f.no_division_sort, "pibt/lacam: sort all candidates at once"),
+       pibt_like);
+  bind(app.add_option("--sort-k", f.params.pibt.sort_k, "pibt/lacam: K of division sort")
+           ->capture_default_str()
+           ->check(CLI::Range(1, 1 << 20)),
+       pibt_like);
+  bind(app.add_option("--pibt-variant", f.pibt_variant, "pibt/lacam: multistep (paper) or classic (one step)")
+           ->capture_default_str()
+           ->check(CLI::IsMember({"multistep", "classic"})),
+       pibt_like);
+  bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
+       {"lacam"});
+  bind(app.add_option("--neighborhood", f.params.lns2.neighborhood,
+                      "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
+           ->capture_default_str()
+           ->check(CLI::IsMember({"adaptive", "collision", "randomwalk", "random"})),
+       {"lns2"});
+  bind(app.add_option("--neighbor-size", f.params.lns2.neighbor_size, "lns2: agents replanned per iteration")
+           ->capture_default_str()
+           ->check(CLI::Range(1, 1 << 20)),
+       {"lns2"});
+  bind(app.add_flag("--refine", f.params.lns2.refine,
+                    "lns2: after the first solution, improve sum-of-costs until the time limit"),
+       {"lns2"});
+}
+
+void check_solver_flags(const SolveFlags& f) {
+  const auto names = solver_names();
+  if (std::find(names.begin(), names.end(), f.solver) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw UsageError("--solver: unknown solver '" + f.solver + "' (this build has: " + list + ")");
+  }
+  for (const auto& [opt, solvers] : f.solver_flags) {
+    if (opt->count() > 0 && !solvers.count(f.solver)) {
+      throw UsageError(opt->get_name() + " does not apply to --solver " + f.solver);
+    }
+  }
+  if (f.agents < 1) throw UsageError("-N must be at least 1");
+  if (!(f.seconds > 0)) throw UsageError("-t must be positive");
+}
+
+ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const Result& result,
+                            double comp_time_ms, long long lower_bound) {
+  ResultFile file;
+  file.agents = instance.num_agents();
+  file.map_file = instance.map_file;
+  file.solver = f.solver;
+  file.solved = result.status == SolveStatus::kSolved;
+  file.soc_lb = lower_bound;
+  if (file.solved) {
+    const auto costs = agent_costs(result.plan, instance.goals);
+    for (int c : costs) file.soc += c;
+    file.makespan = static_cast<long long>(result.plan.size()) - 1;
+    file.plan = result.plan;
+  }
+  file.comp_time_ms = comp_time_ms;
+  file.params = instance.params();
+  file.starts = instance.starts;
+  file.goals = instance.goals;
+  return file;
+}
+
+// LB: the solver's own figure when it reports one (every solver of this
+// build has the start distances in its tables already), else computed here
+// on two threads with at most two tables alive.
+long long compute_lower_bound(const Instance& instance, const Stats& stats) {
+  if (const std::string* reported = stats.find("soc_lb")) return std::stoll(*reported);
+  const std::vector<int> distances = start_distances_low_memory(instance, 2);
+  return std::accumulate(distances.begin(), distances.end(), 0LL);
+}
+
+int run_solve(const SolveFlags& f, Streams io) {
+  check_solver_flags(f);
+  const ModelParams params = f.model.to_params();
+  auto grid = load_shared_map(f.map);
+  const Scenario scenario = load_scenario(f.scen);
+  Instance instance = build_instance(grid, scenario, f.agents, params, f.seed);
+  instance.map_file = f.map;
+
+  SolveOptions options{Deadline(f.seconds * 1000.0), f.seed, f.verbosity, f.params};
+  options.params.pibt.prune = !f.no_prune;
+  options.params.pibt.division_sort = !f.no_division_sort;
+  options.params.pibt.variant = f.pibt_variant == "classic" ? PibtVariant::kClassic : PibtVariant::kMultiStep;
+  Result result = solve(f.solver, instance, options);
+  const double comp_time_ms = options.deadline.elapsed_ms();
+
+  // Safety net: a plan that the validator rejects is never written as solved.
+  std::string self_check = "ok";
+  if (result.status == SolveStatus::kSolved) {
+    const auto report = validate_plan(instance, result.plan);
+    if (!report.valid()) {
+      self_check = report.violation->message;
+      io.err << "error: solver " << f.solver << " produced an invalid plan: " << self_check << "\n";
+      result.status = SolveStatus::kFailed;
+      result.plan.clear();
+    }
+  }
+  const long long lower_bound = compute_lower_bound(instance, result.stats);
+  ResultFile file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
+  std::vector<std::pair<std::string, std::string>> extra = {
+      {"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}, {"scen_file", f.scen}};
+  if (self_check != "ok") extra.push_back({"self_check", self_check});
+  for (const auto& kv : result.stats.entries()) {
+    if (kv.first != "soc_lb") extra.push_back(kv);
+  }
+  write_text_file(f.output, format_result(file, *grid, extra));
+  if (f.verbosity >= 1) {
+    io.out << "solver=" << f.solver << " status=" << to_string(result.status) << " soc=" << file.soc
+           << " soc_lb=" << file.soc_lb << " makespan=" << file.makespan << " comp_time=" << comp_time_ms
+           << "ms -> " << f.output << "\n";
+  }
+  return file.solved ? 0 : 1;
+}
+
+}  // namespace
+
+Action add_solve(CLI::App& app) {
+  auto flags = std::make_shared<SolveFlags>();
+  SolveFlags& f = *flags;
+  app.add_option("-m,--map", f.map, "MovingAI map file")->required();
+  app.add_option("-i,--scen", f.scen, "scenario file (MovingAI .scen, optional heading fields)")->required();
+  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+  app.add_option("--solver", f.solver, "lacam | pibt | pp | lns2")->capture_default_str();
+  app.add_option("-t,--time-limit", f.seconds, "time limit in seconds")->capture_default_str();
+  app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
+      ->capture_default_str();
+  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")->capture_default_str();
+  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")->capture_default_str();
+  app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"forbid", "allow"}));
+  app.add_option("-o,--output", f.output, "result file")->capture_default_str();
+  app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")->capture_default_str();
+  add_solver_flags(app, f);
+  return [flags](Streams io) { return run_solve(*flags, io); };
+}
+
+}  // namespace mawpf::cli

@@ -1,0 +1,112 @@
+#include "mawpf/search/distance_table.hpp"
+
+#include <atomic>
+#include <thread>
+
+namespace mawpf {
+
+DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal)
+    : model_(&model), goal_(goal), dist_(model.num_states(), kUnreachable) {
+  const std::uint32_t g = model.index(goal);
+  dist_[g] = 0;
+  frontier_.push_back(g);
+}
+
+void DistanceTable::expand_one() {
+  const std::uint32_t current = frontier_.front();
+  frontier_.pop_front();
+  const auto next_dist = static_cast<std::uint16_t>(dist_[current] + 1);
+  // The hot loop of every table: predecessors straight from the dense index,
+  // without building AgentStates (same transitions as for_each_predecessor).
+  const int per_cell = model_->states_per_cell();
+  const int cell = model_->cell_of_index(current);
+  for (const Primitive& p : model_->reverse_primitives_of_local(static_cast<int>(current % per_cell))) {
+    int from_cell = cell;
+    if (p.move > 0) {
+      if (model_->free_run(cell, (p.direction + 2) & 3) < p.move) continue;
+      from_cell -= p.move * model_->delta(p.direction);
+    }
+    const std::uint32_t prev = static_cast<std::uint32_t>(model_->passable_index(from_cell)) * per_cell + p.local;
+    if (dist_[prev] != kUnreachable) continue;
+    dist_[prev] = next_dist;
+    frontier_.push_back(prev);
+  }
+  if (frontier_.empty()) frontier_.shrink_to_fit();
+}
+
+std::uint16_t DistanceTable::get_index(std::uint32_t index) {
+  // Distances are final once assigned (BFS layers), so stop as soon as set.
+  while (dist_[index] == kUnreachable && !is_complete()) expand_one();
+  return dist_[index];
+}
+
+std::uint16_t DistanceTable::get(const AgentState& s) {
+  if (!model_->is_valid_state(s)) return kUnreachable;
+  return get_index(model_->index(s));
+}
+
+void DistanceTable::complete() {
+  while (!is_complete()) expand_one();
+}
+
+std::size_t DistanceTable::bytes() const {
+  return dist_.capacity() * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t);
+}
+
+DistanceTables::DistanceTables(const Instance& instance)
+    : instance_(&instance), tables_(instance.num_agents()) {}
+
+DistanceTable& DistanceTables::agent(int i) {
+  if (!tables_[i]) tables_[i] = std::make_unique<DistanceTable>(*instance_->model, instance_->goals[i]);
+  return *tables_[i];
+}
+
+std::vector<int> DistanceTables::start_distances() {
+  std::vector<int> out;
+  for (int i = 0; i < instance_->num_agents(); ++i) out.push_back(get(i, instance_->starts[i]));
+  return out;
+}
+
+long long DistanceTables::lower_bound() {
+  long long sum = 0;
+  for (int d : start_distances()) sum += d;
+  return sum;
+}
+
+void DistanceTables::warm_up(int threads, const Deadline& deadline) {
+  for (int i = 0; i < instance_->num_agents(); ++i) agent(i);
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < instance_->num_agents() && !deadline.expired(); i = next++) {
+      tables_[i]->get(instance_->starts[i]);
+    }
+  };
+  std::vector<std::jthread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+}
+
+std::vector<int> start_distances_low_memory(const Instance& instance, int threads) {
+  std::vector<int> distances(instance.num_agents(), 0);
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < instance.num_agents(); i = next++) {
+      DistanceTable table(*instance.model, instance.goals[i]);
+      distances[i] = table.get(instance.starts[i]);
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+  }
+  return distances;
+}
+
+std::size_t DistanceTables::bytes() const {
+  std::size_t total = 0;
+  for (const auto& t : tables_) total += t ? t->bytes() : 0;
+  return total;
+}
+
+}  // namespace mawpf

@@ -1,0 +1,202 @@
+#include "solvers/lns2/lns_neighborhood.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <stdexcept>
+
+namespace mawpf {
+namespace {
+
+bool contains(const std::vector<int>& v, int x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+void insert_sorted(std::vector<int>& v, int x) {
+  const auto it = std::lower_bound(v.begin(), v.end(), x);
+  if (it == v.end() || *it != x) v.insert(it, x);
+}
+
+int wanted(const NeighborhoodContext& ctx) { return std::min(ctx.size, ctx.pool.num_agents()); }
+
+// Adds agents met by random walks from random members until `members` has N
+// agents or `max_failures` walks in a row met nobody new.
+void grow_by_walks(const NeighborhoodContext& ctx, std::vector<int>& members,
+                   const WalkFilter& filter) {
+  int failures = 0;
+  const int max_failures = 2 * wanted(ctx) + 4;
+  while (static_cast<int>(members.size()) < wanted(ctx) && failures < max_failures) {
+    const int from = members[ctx.rng() % members.size()];
+    if (!ctx.pool.has_path(from)) {
+      ++failures;
+      continue;
+    }
+    const int hit = random_walk_hit(ctx, from, members, filter);
+    if (hit < 0) {
+      ++failures;
+      continue;
+    }
+    insert_sorted(members, hit);
+    failures = 0;
+  }
+}
+
+}  // namespace
+
+std::string to_string(NeighborhoodKind kind) {
+  switch (kind) {
+    case NeighborhoodKind::kCollision:
+      return "collision";
+    case NeighborhoodKind::kRandomWalk:
+      return "randomwalk";
+    case NeighborhoodKind::kRandom:
+      return "random";
+  }
+  return "random";
+}
+
+std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name) {
+  if (name == "collision") return NeighborhoodKind::kCollision;
+  if (name == "randomwalk") return NeighborhoodKind::kRandomWalk;
+  if (name == "random") return NeighborhoodKind::kRandom;
+  return std::nullopt;
+}
+
+std::vector<NeighborhoodKind> repair_kinds(const std::string& name) {
+  if (name == "adaptive") {
+    return {NeighborhoodKind::kCollision, NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
+  }
+  const auto kind = parse_neighborhood(name);
+  if (!kind) throw std::invalid_argument("lns2: unknown neighborhood '" + name + "'");
+  return {*kind};
+}
+
+std::vector<NeighborhoodKind> refine_kinds(const std::string& name) {
+  const auto kind = parse_neighborhood(name);
+  if (kind && *kind != NeighborhoodKind::kCollision) return {*kind};
+  return {NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
+}
+
+int random_walk_hit(const NeighborhoodContext& ctx, int agent, const std::vector<int>& exclude,
+                    const WalkFilter& filter) {
+  const Path& path = ctx.pool.path(agent);
+  if (path.empty()) return -1;
+  int t = static_cast<int>(ctx.rng() % path.size());
+  AgentState s = path[t];
+  const int end = ctx.pool.makespan() + 1;  // beyond it every agent rests at its goal
+  std::vector<AgentState> options;
+  std::vector<int> hits;
+  for (; t <= end; ++t) {
+    options.clear();
+    ctx.model.for_each_successor(s, [&](const AgentState& next) {
+      if (!filter || filter(agent, next, t + 1)) options.push_back(next);
+    });
+    if (options.empty()) return -1;
+    const AgentState next = options[ctx.rng() % options.size()];
+    hits.clear();
+    for (int j : ctx.pool.colliding_with_step(agent, t, s, next)) {
+      if (!contains(exclude, j)) hits.push_back(j);
+    }
+    if (!hits.empty()) return hits[ctx.rng() % hits.size()];
+    s = next;
+  }
+  return -1;
+}
+
+std::vector<int> collision_neighborhood(const NeighborhoodContext& ctx, const WalkFilter& filter) {
+  const std::vector<int> colliding = ctx.graph.colliding_agents();
+  if (colliding.empty()) return {};
+  const int v = colliding[ctx.rng() % colliding.size()];
+  const std::vector<int> comp = ctx.graph.component(v);
+  if (static_cast<int>(comp.size()) <= wanted(ctx)) {
+    std::vector<int> members = comp;
+    grow_by_walks(ctx, members, filter);
+    return members;
+  }
+  // Random walk on the component's edges (it has more than N agents, so it ends).
+  std::vector<int> members;
+  int a = comp[ctx.rng() % comp.size()];
+  insert_sorted(members, a);
+  for (long long steps = 0;
+       static_cast<int>(members.size()) < wanted(ctx) && steps < 1000LL * wanted(ctx); ++steps) {
+    const std::vector<int>& next = ctx.graph.neighbors(a);
+    a = next[ctx.rng() % next.size()];
+    insert_sorted(members, a);
+  }
+  return members;
+}
+
+std::vector<int> random_walk_neighborhood(const NeighborhoodContext& ctx, int seed,
+                                          const WalkFilter& filter) {
+  std::vector<int> members = {seed};
+  grow_by_walks(ctx, members, filter);
+  return members;
+}
+
+std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed) {
+  std::vector<int> all(ctx.pool.num_agents());
+  std::iota(all.begin(), all.end(), 0);
+  std::vector<int> members;
+  if (seed >= 0) {
+    members.push_back(seed);
+    all.erase(all.begin() + seed);
+  }
+  // Partial Fisher-Yates: the first k entries become a uniform sample.
+  const std::size_t need = static_cast<std::size_t>(wanted(ctx)) - members.size();
+  for (std::size_t i = 0; i < need && i < all.size(); ++i) {
+    std::swap(all[i], all[i + ctx.rng() % (all.size() - i)]);
+    members.push_back(all[i]);
+  }
+  std::sort(members.begin(), members.end());
+  return members;
+}
+
+AdaptiveSelector::AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double reaction,
+                                   double decay)
+    : kinds_(std::move(kinds)), weights_(kinds_.size(), 1.0), reaction_(reaction), decay_(decay) {}
+
+NeighborhoodKind AdaptiveSelector::choose(std::mt19937_64& rng) {
+  const double sum = std::accumulate(weights_.begin(), weights_.end(), 0.0);
+  const double r = uniform01(rng) * sum;
+  double threshold = 0.0;
+  last_ = kinds_.size() - 1;
+  for (std::size_t k = 0; k < kinds_.size(); ++k) {
+    threshold += weights_[k];
+    if (r < threshold) {
+      last_ = k;
+      break;
+    }
+  }
+  return kinds_[last_];
+}
+
+void AdaptiveSelector::update(double improvement, int neighborhood_size) {
+  double& w = weights_[last_];
+  if (improvement > 0 && neighborhood_size > 0) {
+    w = reaction_ * improvement / neighborhood_size + (1 - reaction_) * w;
+  } else {
+    w = (1 - decay_) * w;
+  }
+  // Keep every heuristic selectable: a weight that decayed to nothing could never recover.
+  w = std::max(w, 1e-6);
+}
+
+std::string AdaptiveSelector::describe() const {
+  const double sum = std::accumulate(weights_.begin(), weights_.end(), 0.0);
+  std::string out;
+  for (std::size_t k = 0; k < kinds_.size(); ++k) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%s%s:%.3f", k ? "," : "", to_string(kinds_[k]).c_str(),
+                  sum > 0 ? weights_[k] / sum : 0.0);
+    out += buffer;
+  }
+  return out;
+}
+
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+void shuffle_agents(std::vector<int>& agents, std::mt19937_64& rng) {
+  for (std::size_t i = agents.size(); i > 1; --i) std::swap(agents[i - 1], agents[rng() % i]);
+}
+
+}  // namespace mawpf

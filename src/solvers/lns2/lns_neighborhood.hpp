@@ -1,0 +1,89 @@
+#pragma once
+// Destroy heuristics of LNS2 (Li et al., AAAI 2022) for MAWPF, and the
+// adaptive choice among them. Every neighbourhood is a set of distinct agents
+// of at most `size` members, returned in increasing order; all randomness
+// comes from the caller's std::mt19937_64 through `rng() % k`, so a seed gives
+// the same neighbourhoods with every standard library.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "solvers/lns2/collision_graph.hpp"
+#include "mawpf/model/motion_model.hpp"
+
+namespace mawpf {
+
+enum class NeighborhoodKind : std::uint8_t { kCollision, kRandomWalk, kRandom };
+std::string to_string(NeighborhoodKind kind);
+// "collision" | "randomwalk" | "random"; nothing for anything else ("adaptive" included).
+std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name);
+
+// The heuristics that `--neighborhood name` selects: all three for
+// "adaptive" in the repair phase, else the named one. Throws
+// std::invalid_argument for an unknown name.
+std::vector<NeighborhoodKind> repair_kinds(const std::string& name);
+// Refinement has no collisions to follow: "adaptive" and "collision" become
+// the adaptive choice between random walk and random.
+std::vector<NeighborhoodKind> refine_kinds(const std::string& name);
+
+// May a random walk of `agent` step into `next`, reaching it at time `t_next`?
+using WalkFilter = std::function<bool(int agent, const AgentState& next, int t_next)>;
+
+struct NeighborhoodContext {
+  const MotionModel& model;
+  const PathPool& pool;
+  const CollisionGraph& graph;
+  std::mt19937_64& rng;
+  int size;  // the wanted neighbourhood size N
+};
+
+// One random walk in space-time from `agent`'s state at a random time of its
+// path, along random successors that pass `filter`; returns an agent (other
+// than `agent`, not in `exclude`) whose path collides with the walk's first
+// blocked step, or -1 when the walk meets nobody before the pool's makespan.
+int random_walk_hit(const NeighborhoodContext& ctx, int agent, const std::vector<int>& exclude,
+                    const WalkFilter& filter);
+
+// LNS2 collision-based: a random colliding agent's connected component of the
+// collision graph; if it has at most N agents, all of them plus agents found
+// by random walks; else N agents of a random walk on the component's edges.
+// Empty when the graph has no edge.
+std::vector<int> collision_neighborhood(const NeighborhoodContext& ctx, const WalkFilter& filter);
+// `seed` plus agents met by random walks from the members' paths.
+std::vector<int> random_walk_neighborhood(const NeighborhoodContext& ctx, int seed,
+                                          const WalkFilter& filter);
+// `seed` (if >= 0) plus agents drawn uniformly at random.
+std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed);
+
+// Roulette-wheel choice among destroy heuristics with the LNS2 weight update:
+// after an iteration of heuristic k that improved the objective by d > 0 with
+// a neighbourhood of n agents, w_k <- r * d / n + (1 - r) * w_k; otherwise
+// w_k <- (1 - decay) * w_k. All weights start at 1.
+class AdaptiveSelector {
+ public:
+  explicit AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double reaction = 0.01,
+                            double decay = 0.01);
+  NeighborhoodKind choose(std::mt19937_64& rng);
+  // Updates the weight of the last choice.
+  void update(double improvement, int neighborhood_size);
+  const std::vector<NeighborhoodKind>& kinds() const { return kinds_; }
+  const std::vector<double>& weights() const { return weights_; }
+  // "collision:0.52,randomwalk:0.31,random:0.17" (normalised weights).
+  std::string describe() const;
+
+ private:
+  std::vector<NeighborhoodKind> kinds_;
+  std::vector<double> weights_;
+  double reaction_, decay_;
+  std::size_t last_ = 0;
+};
+
+// A uniform double in [0, 1) from 53 bits of the generator.
+double uniform01(std::mt19937_64& rng);
+// Fisher-Yates with the raw generator output (std::shuffle's algorithm is unspecified).
+void shuffle_agents(std::vector<int>& agents, std::mt19937_64& rng);
+
+}  // namespace mawpf

@@ -1,0 +1,177 @@
+#include "solvers/pibt/horizon_paths.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace mawpf {
+
+std::size_t CandidateSet::bytes() const {
+  return sizeof(CandidateSet) + nodes.capacity() * sizeof(Node) +
+         (leaf.capacity() + chains.capacity() + last_index.capacity()) * sizeof(std::uint32_t) + moves.capacity() +
+         first_of.capacity() + firsts.capacity() * sizeof(AgentState);
+}
+
+HorizonPaths::HorizonPaths(const MotionModel& model, int horizon, bool prune,
+                           std::size_t max_cache_bytes)
+    : model_(&model), horizon_(horizon), prune_(prune), max_cache_bytes_(max_cache_bytes) {
+  if (horizon < 1 || horizon > 32) throw std::invalid_argument("horizon must be in [1, 32]");
+  build_successor_graph();
+  cache_.resize(model.num_states());
+  slot_.assign(model.num_states(), 0);
+  stamp_.assign(model.num_states(), 0);
+}
+
+void HorizonPaths::build_successor_graph() {
+  const auto n = static_cast<std::uint32_t>(model_->num_states());
+  state_of_.resize(n);
+  dead_.resize(n);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    state_of_[k] = model_->state_at(k);
+    dead_[k] = model_->stop_path_is_free(state_of_[k]) ? 0 : 1;
+  }
+  succ_begin_.assign(n + 1, 0);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    succ_begin_[k] = static_cast<std::uint32_t>(succ_.size());
+    if (dead_[k]) continue;  // nothing continues from a dead end
+    model_->for_each_successor(state_of_[k], [&](const AgentState& next) {
+      const std::uint32_t idx = model_->index(next);
+      if (!dead_[idx]) succ_.push_back(idx);
+    });
+  }
+  succ_begin_[n] = static_cast<std::uint32_t>(succ_.size());
+}
+
+const CandidateSet& HorizonPaths::get(const AgentState& start) {
+  if (!model_->is_valid_state(start)) return empty_;
+  const std::uint32_t key = model_->index(start);
+  std::unique_ptr<CandidateSet>& slot = cache_[key];
+  if (!slot) {
+    slot = enumerate(start);
+    cache_bytes_ += slot->bytes();
+    cached_.push_back(key);
+  }
+  return *slot;
+}
+
+void HorizonPaths::trim() {
+  if (cache_bytes_ <= max_cache_bytes_) return;
+  for (const std::uint32_t key : cached_) cache_[key].reset();
+  cached_.clear();
+  cache_bytes_ = 0;
+}
+
+void HorizonPaths::stop_path(const AgentState& s, std::span<AgentState> out) const {
+  AgentState cur = s;
+  for (auto& state : out) {
+    cur = model_->next_on_stop_path(cur);
+    state = cur;
+  }
+}
+
+std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
+  CandidateSet& scratch = scratch_;
+  scratch.horizon = horizon_;
+  scratch.nodes.clear();
+  scratch.leaf.clear();
+  scratch.chains.clear();
+  scratch.last_index.clear();
+  scratch.moves.clear();
+  scratch.first_of.clear();
+  scratch.firsts.clear();
+  if (model_->is_valid_state(start)) {
+    const std::uint32_t s = model_->index(start);
+    for (const std::uint32_t first : successors(s)) {
+      scratch.firsts.push_back(state_of_[first]);
+      if (prune_) {
+        best_paths(scratch, s, first);
+      } else {
+        const std::uint32_t node = add_node(scratch, first, CandidateSet::kRoot);
+        dfs(scratch, first, node, 1, first != s ? 1 : 0);
+      }
+    }
+  }
+  // Copy into exactly sized vectors (the scratch ones grew geometrically).
+  auto set = std::make_unique<CandidateSet>();
+  set->horizon = horizon_;
+  set->nodes.assign(scratch.nodes.begin(), scratch.nodes.end());
+  set->leaf.assign(scratch.leaf.begin(), scratch.leaf.end());
+  set->chains.assign(scratch.chains.begin(), scratch.chains.end());
+  set->last_index.assign(scratch.last_index.begin(), scratch.last_index.end());
+  set->moves.assign(scratch.moves.begin(), scratch.moves.end());
+  set->first_of.assign(scratch.first_of.begin(), scratch.first_of.end());
+  set->firsts.assign(scratch.firsts.begin(), scratch.firsts.end());
+  return set;
+}
+
+std::uint32_t HorizonPaths::add_node(CandidateSet& set, std::uint32_t state, std::uint32_t parent) {
+  set.nodes.push_back(CandidateSet::Node{state_of_[state], parent});
+  return static_cast<std::uint32_t>(set.nodes.size() - 1);
+}
+
+void HorizonPaths::add_leaf(CandidateSet& set, std::uint32_t node, std::uint32_t state, int moves) {
+  set.leaf.push_back(node);
+  const std::size_t begin = set.chains.size();
+  set.chains.resize(begin + horizon_);
+  for (std::uint32_t at = node, t = horizon_; t-- > 0; at = set.nodes[at].parent) set.chains[begin + t] = at;
+  set.last_index.push_back(state);
+  set.moves.push_back(static_cast<std::uint8_t>(moves));
+  set.first_of.push_back(static_cast<std::uint8_t>(set.firsts.size() - 1));
+}
+
+// Every sequence (no pruning): a trie of the enumerated paths.
+void HorizonPaths::dfs(CandidateSet& set, std::uint32_t s, std::uint32_t parent, int depth, int moves) {
+  if (depth == horizon_) {
+    add_leaf(set, parent, s, moves);
+    return;
+  }
+  for (const std::uint32_t next : successors(s)) {
+    const std::uint32_t node = add_node(set, next, parent);
+    dfs(set, next, node, depth + 1, moves + (next != s ? 1 : 0));
+  }
+}
+
+// Layered dynamic program over the paths start -> first -> ...: the best
+// (moves, arrival) node per state and depth; one candidate per last state.
+void HorizonPaths::best_paths(CandidateSet& set, std::uint32_t start, std::uint32_t first) {
+  const std::size_t base = set.nodes.size();
+  labels_.clear();
+  const auto changed = static_cast<std::uint8_t>(first != start ? 1 : 0);
+  add_node(set, first, CandidateSet::kRoot);
+  labels_.push_back(Label{first, changed, changed});
+  std::size_t layer_begin = 0;
+  for (int depth = 1; depth < horizon_; ++depth) {
+    if (++layer_stamp_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      layer_stamp_ = 1;
+    }
+    const std::size_t layer_end = labels_.size();
+    for (std::size_t k = layer_begin; k < layer_end; ++k) {
+      const Label cur = labels_[k];
+      const auto parent = static_cast<std::uint32_t>(base + k);
+      for (const std::uint32_t next : successors(cur.state)) {
+        const bool step_changes = next != cur.state;
+        const auto moves = static_cast<std::uint8_t>(cur.moves + (step_changes ? 1 : 0));
+        const auto arrival = static_cast<std::uint8_t>(step_changes ? depth + 1 : cur.arrival);
+        if (stamp_[next] == layer_stamp_) {
+          Label& old = labels_[slot_[next]];
+          if (moves < old.moves || (moves == old.moves && arrival < old.arrival)) {
+            old.moves = moves;
+            old.arrival = arrival;
+            set.nodes[base + slot_[next]].parent = parent;
+          }
+          continue;
+        }
+        stamp_[next] = layer_stamp_;
+        slot_[next] = static_cast<std::uint32_t>(labels_.size());
+        add_node(set, next, parent);
+        labels_.push_back(Label{next, moves, arrival});
+      }
+    }
+    layer_begin = layer_end;
+  }
+  for (std::size_t k = layer_begin; k < labels_.size(); ++k) {
+    add_leaf(set, static_cast<std::uint32_t>(base + k), labels_[k].state, labels_[k].moves);
+  }
+}
+
+}  // namespace mawpf

@@ -1,0 +1,115 @@
+#pragma once
+// Candidate horizon paths of PIBT for MAWPF (paper, Algorithm "PIBT for
+// MAWPF", line getPaths): every admissible L-step state sequence from a start
+// state, enumerated once per distinct start state by depth-first search over
+// MotionModel::for_each_successor and cached.
+//
+// A candidate is kept only when its last state has a free stop path (else it
+// is a dead end: no continuation exists). With pruning, among candidates with
+// the same first and last state only one is kept: the one with the fewest
+// moves, where a move is a step that changes the state (cell, heading or
+// speed; i.e. every step but "stay at v = 0"); ties go to the earlier
+// arrival (the last state change happens sooner), then to enumeration order.
+// (moves, arrival) compose along a path, so the pruned set is computed by a
+// layered dynamic program per first state instead of enumerating every
+// sequence; without pruning every sequence is enumerated by DFS.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "mawpf/model/motion_model.hpp"
+#include "mawpf/model/state.hpp"
+
+namespace mawpf {
+
+// The candidates of one start state as a tree of path nodes: each node holds
+// a state and its parent node (kRoot for the first step); candidate k is the
+// path from the first step to node leaf[k] (the L states after the start),
+// whose node ids are also stored flat in chains[k*L .. k*L+L) so that a
+// check needs no pointer chasing.
+struct CandidateSet {
+  static constexpr std::uint32_t kRoot = 0xFFFFFFFFu;
+  struct Node {
+    AgentState state;
+    std::uint32_t parent;
+  };
+  int horizon = 0;
+  std::vector<Node> nodes;
+  std::vector<std::uint32_t> leaf;        // node of the last state
+  std::vector<std::uint32_t> chains;      // node ids of each candidate, first step first
+  std::vector<std::uint32_t> last_index;  // MotionModel::index of the last state
+  std::vector<std::uint8_t> moves;        // number of state-changing steps
+  std::vector<std::uint8_t> first_of;     // index into `firsts`
+  std::vector<AgentState> firsts;         // the distinct first states
+
+  std::size_t size() const { return moves.size(); }
+  const AgentState& first(std::size_t k) const { return firsts[first_of[k]]; }
+  // Writes candidate k's L states to `out` (size L).
+  void path(std::size_t k, std::span<AgentState> out) const {
+    const std::uint32_t* ids = chain(k);
+    for (std::size_t t = 0; t < out.size(); ++t) out[t] = nodes[ids[t]].state;
+  }
+  // The L node ids of candidate k, first step first.
+  const std::uint32_t* chain(std::size_t k) const { return chains.data() + k * horizon; }
+  std::size_t bytes() const;
+};
+
+class HorizonPaths {
+ public:
+  // `model` is not owned and must outlive this object. The cache is dropped
+  // as a whole by trim() once it holds more than `max_cache_bytes`.
+  HorizonPaths(const MotionModel& model, int horizon, bool prune,
+               std::size_t max_cache_bytes = std::size_t{512} << 20);
+
+  int horizon() const { return horizon_; }
+  // The candidates of `start` (cached). The reference stays valid until trim().
+  const CandidateSet& get(const AgentState& start);
+  // Drops the cache when it exceeds its budget; call between generator calls.
+  void trim();
+  std::size_t cache_size() const { return cached_.size(); }
+  std::size_t cache_bytes() const { return cache_bytes_; }
+
+  // The stop path of `s` padded with stays to L states (written to `out`).
+  void stop_path(const AgentState& s, std::span<AgentState> out) const;
+
+ private:
+  // Successors of a state index that are not dead ends (precomputed CSR).
+  std::span<const std::uint32_t> successors(std::uint32_t s) const {
+    return {succ_.data() + succ_begin_[s], succ_begin_[s + 1] - succ_begin_[s]};
+  }
+  void build_successor_graph();
+  std::unique_ptr<CandidateSet> enumerate(const AgentState& start);
+  void dfs(CandidateSet& set, std::uint32_t s, std::uint32_t parent, int depth, int moves);
+  void best_paths(CandidateSet& set, std::uint32_t start, std::uint32_t first);
+  std::uint32_t add_node(CandidateSet& set, std::uint32_t state, std::uint32_t parent);
+  void add_leaf(CandidateSet& set, std::uint32_t node, std::uint32_t state, int moves);
+
+  const MotionModel* model_;
+  int horizon_;
+  bool prune_;
+  std::size_t max_cache_bytes_;
+  std::size_t cache_bytes_ = 0;
+  std::vector<std::unique_ptr<CandidateSet>> cache_;  // per state index (dense)
+  std::vector<std::uint32_t> cached_;                  // state indices present in cache_
+  CandidateSet empty_;                                 // for states outside the model
+  std::vector<std::uint8_t> dead_;          // per state index: no free stop path
+  std::vector<AgentState> state_of_;       // state index -> state
+  std::vector<std::uint32_t> succ_begin_;  // CSR of live successors
+  std::vector<std::uint32_t> succ_;
+
+  // Enumeration scratch (reused between calls): per node of the dynamic
+  // program its state index, moves and arrival (step of the last change).
+  struct Label {
+    std::uint32_t state;
+    std::uint8_t moves;
+    std::uint8_t arrival;
+  };
+  std::vector<Label> labels_;
+  CandidateSet scratch_;
+  std::vector<std::uint32_t> slot_;   // state index -> label in the layer being built
+  std::vector<std::uint32_t> stamp_;  // state index -> layer stamp of slot_
+  std::uint32_t layer_stamp_ = 0;
+};
+
+}  // namespace mawpf

@@ -1,0 +1,370 @@
+#include "solvers/pibt/pibt_generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <thread>
+
+namespace mawpf::pibt {
+namespace {
+
+// Candidate sort key, ascending: distance | moves | random tie-break | index.
+constexpr int kIndexBits = 24;
+constexpr int kTieBits = 18;
+constexpr int kMovesBits = 6;
+constexpr std::uint64_t kIndexMask = (std::uint64_t{1} << kIndexBits) - 1;
+constexpr std::uint64_t kTieMask = (std::uint64_t{1} << kTieBits) - 1;
+constexpr std::uint64_t kNoKey = ~std::uint64_t{0};
+// Nested PIBT calls allowed below one top-level call of a generation; past
+// it, further inheritance in that subtree fails at once. Bounds the cost of
+// the backtracking search with undo (exponential in the worst case) and
+// rarely binds: on random-64-64-20 with 200 agents 87% of all calls come
+// from subtrees of at most 1000 calls.
+constexpr long long kSubtreeBudget = 1000;
+// A rolling-horizon run gives up after this many committed steps.
+constexpr long long kMaxSteps = 100000;
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+int effective_horizon(const PibtParams& params) {
+  return params.variant == PibtVariant::kClassic ? 1 : params.horizon;
+}
+
+}  // namespace
+
+Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtParams& params,
+                     std::uint64_t seed)
+    : instance_(&instance),
+      model_(instance.model.get()),
+      dist_(&dist),
+      params_(params),
+      horizon_(effective_horizon(params)),
+      n_(instance.num_agents()),
+      rng_(seed),
+      paths_(*instance.model, horizon_, params.prune),
+      reservation_(*instance.model, horizon_),
+      planned_(n_, 0),
+      chosen_(static_cast<std::size_t>(n_) * horizon_),
+      default_(static_cast<std::size_t>(n_) * horizon_),
+      fixed_(n_),
+      has_fixed_(n_, 0),
+      rankings_(n_),
+      touch_head_(instance.grid->num_cells(), -1) {
+  if (params_.sort_k < 1) params_.sort_k = 1;
+}
+
+void Generator::setup(const Config& from, std::span<const Constraint> constraints) {
+  from_ = &from;
+  aborted_ = false;
+  std::fill(planned_.begin(), planned_.end(), 0);
+  for (const Constraint& c : constraints) {
+    fixed_[c.agent] = c.first;
+    has_fixed_[c.agent] = 1;
+  }
+  for (int i = 0; i < n_; ++i) {
+    auto out = std::span<AgentState>(default_.data() + i * horizon_, static_cast<std::size_t>(horizon_));
+    if (has_fixed_[i]) {
+      out[0] = fixed_[i];
+      paths_.stop_path(fixed_[i], out.subspan(1));
+    } else {
+      paths_.stop_path(from[i], out);
+    }
+  }
+  build_touch_index();
+}
+
+void Generator::build_touch_index() {
+  touch_pairs_.clear();
+  for (int i = 0; i < n_; ++i) {
+    const std::size_t first = touch_pairs_.size();
+    reservation_.for_each_cell((*from_)[i], fallback(i), [&](int c) { touch_pairs_.emplace_back(c, i); });
+    // Drop repeats of the same cell (a resting agent touches its cell L times).
+    std::sort(touch_pairs_.begin() + static_cast<std::ptrdiff_t>(first), touch_pairs_.end());
+    touch_pairs_.erase(std::unique(touch_pairs_.begin() + static_cast<std::ptrdiff_t>(first), touch_pairs_.end()),
+                       touch_pairs_.end());
+  }
+  std::sort(touch_pairs_.begin(), touch_pairs_.end());
+  for (std::size_t k = 0; k < touch_pairs_.size(); ++k) {
+    if (k == 0 || touch_pairs_[k].first != touch_pairs_[k - 1].first) {
+      touch_head_[touch_pairs_[k].first] = static_cast<std::int32_t>(k);
+    }
+  }
+}
+
+void Generator::teardown(std::span<const Constraint> constraints) {
+  reservation_.clear();
+  for (const auto& [cell, agent] : touch_pairs_) touch_head_[cell] = -1;
+  touch_pairs_.clear();
+  for (const Constraint& c : constraints) has_fixed_[c.agent] = 0;
+  planned_stack_.clear();
+  keys_.clear();
+  from_ = nullptr;
+}
+
+bool Generator::generate(const Config& from, std::span<const int> order,
+                         std::span<const Constraint> constraints, std::vector<Config>& out,
+                         const Deadline& deadline) {
+  ++stats_.calls;
+  deadline_ = &deadline;
+  setup(from, constraints);
+  bool ok = true;
+  for (const int i : order) {
+    if (planned_[i]) continue;
+    subtree_budget_ = kSubtreeBudget;
+    if (!plan(i)) {
+      ok = false;
+      break;
+    }
+  }
+  if (ok) {
+    out.resize(horizon_);
+    for (int t = 0; t < horizon_; ++t) {
+      out[t].resize(n_);
+      for (int i = 0; i < n_; ++i) out[t][i] = chosen_[i * horizon_ + t];
+    }
+  }
+  teardown(constraints);
+  paths_.trim();
+  if (!ok) ++stats_.failures;
+  return ok;
+}
+
+bool Generator::step_is_free(const Config& from, const Config& to) {
+  bool ok = true;
+  for (int i = 0; i < n_ && ok; ++i) {
+    const std::span<const AgentState> step(&to[i], 1);
+    ok = !reservation_.collides(from[i], step, 1);
+    if (ok) reservation_.reserve(i, from[i], step, 1);
+  }
+  reservation_.clear();
+  return ok;
+}
+
+std::uint64_t Generator::make_key(DistanceTable& table, const CandidateSet& cands, std::size_t k,
+                                  std::uint64_t salt) {
+  const std::uint64_t d = table.get_index(cands.last_index[k]);
+  if (d == DistanceTable::kUnreachable) return kNoKey;
+  const std::uint64_t tie = mix(salt ^ k) & kTieMask;
+  return (d << (kMovesBits + kTieBits + kIndexBits)) |
+         (static_cast<std::uint64_t>(cands.moves[k]) << (kTieBits + kIndexBits)) | (tie << kIndexBits) | k;
+}
+
+bool Generator::plan(int i) {
+  ++stats_.pibt_calls;
+  if ((stats_.pibt_calls & 255) == 0 && deadline_->expired()) aborted_ = true;
+  if (aborted_) return false;
+  const CandidateSet& cands = paths_.get((*from_)[i]);
+  const std::size_t memo = memo_.size();
+  memo_.resize(memo + cands.nodes.size());
+  const bool ok = params_.division_sort ? plan_division_sort(i, cands, memo) : plan_full_sort(i, cands, memo);
+  memo_.resize(memo);
+  return ok;
+}
+
+// Checks candidate k step by step against the reservations, sharing the
+// verdict on common prefixes through the call's node memo.
+bool Generator::path_is_free(int i, const CandidateSet& cands, std::size_t k, std::size_t memo) {
+  const std::uint32_t* ids = cands.chain(k);
+  AgentState prev = (*from_)[i];
+  for (int t = 0; t < horizon_; ++t) {
+    const auto& node = cands.nodes[ids[t]];
+    std::uint8_t& verdict = memo_[memo + ids[t]];
+    if (verdict == 0) verdict = reservation_.step_collides(t, prev, node.state) ? 2 : 1;
+    if (verdict == 2) return false;
+    prev = node.state;
+  }
+  return true;
+}
+
+bool Generator::try_candidate(int i, const CandidateSet& cands, std::uint64_t key, std::size_t memo) {
+  const std::size_t k = key & kIndexMask;
+  if (has_fixed_[i] && cands.first(k) != fixed_[i]) return false;
+  if (!path_is_free(i, cands, k, memo)) return false;
+  cands.path(k, chosen(i));
+  return commit(i);
+}
+
+// Ranks every candidate with one full sort per call (no division sort).
+bool Generator::plan_full_sort(int i, const CandidateSet& cands, std::size_t memo) {
+  DistanceTable& table = dist_->agent(i);
+  const std::uint64_t salt = rng_();
+  const std::size_t begin = keys_.size();
+  for (std::size_t k = 0; k < cands.size(); ++k) {
+    const std::uint64_t key = make_key(table, cands, k, salt);
+    if (key != kNoKey) keys_.push_back(key);
+  }
+  const std::size_t end = keys_.size();
+  std::sort(keys_.begin() + static_cast<std::ptrdiff_t>(begin), keys_.end());
+  bool ok = false;
+  for (std::size_t q = begin; q < end && !ok && !aborted_; ++q) ok = try_candidate(i, cands, keys_[q], memo);
+  keys_.resize(begin);
+  return ok;
+}
+
+void Generator::refresh_ranking(int i, const CandidateSet& cands) {
+  Ranking& r = rankings_[i];
+  const std::uint32_t start = model_->index((*from_)[i]);
+  if (r.start == start) return;
+  r.start = start;
+  r.sorted = 0;
+  r.keys.clear();
+  DistanceTable& table = dist_->agent(i);
+  const std::uint64_t salt = rng_();
+  for (std::size_t k = 0; k < cands.size(); ++k) {
+    const std::uint64_t key = make_key(table, cands, k, salt);
+    if (key != kNoKey) r.keys.push_back(key);
+  }
+}
+
+// Sorts the next K keys of the ranking (division sort).
+void Generator::extend_ranking(Ranking& r) const {
+  const auto begin = r.keys.begin() + static_cast<std::ptrdiff_t>(r.sorted);
+  const std::size_t next = std::min(r.keys.size(), r.sorted + static_cast<std::size_t>(params_.sort_k));
+  const auto mid = r.keys.begin() + static_cast<std::ptrdiff_t>(next);
+  if (mid != r.keys.end()) std::nth_element(begin, mid, r.keys.end());
+  std::sort(begin, mid);
+  r.sorted = next;
+}
+
+bool Generator::plan_division_sort(int i, const CandidateSet& cands, std::size_t memo) {
+  refresh_ranking(i, cands);
+  Ranking& r = rankings_[i];
+  const auto group_of = [](std::uint64_t key) { return key >> (kTieBits + kIndexBits); };
+  const std::uint64_t salt = rng_();
+  for (std::size_t pos = 0; pos < r.keys.size();) {
+    if (r.sorted <= pos) extend_ranking(r);
+    // Complete the group (equal distance and moves) of keys[pos], then shuffle it.
+    const std::uint64_t group = group_of(r.keys[pos]);
+    while (r.sorted < r.keys.size() && group_of(r.keys[r.sorted - 1]) == group) extend_ranking(r);
+    std::size_t end = pos + 1;
+    while (end < r.sorted && group_of(r.keys[end]) == group) ++end;
+    for (std::size_t q = pos; q + 1 < end; ++q) {
+      std::swap(r.keys[q], r.keys[q + mix(salt + q) % (end - q)]);
+    }
+    for (std::size_t q = pos; q < end; ++q) {
+      if (try_candidate(i, cands, r.keys[q], memo)) return true;
+      if (aborted_) return false;
+    }
+    pos = end;
+  }
+  return false;
+}
+
+// Reserves chosen(i) (checked collision-free), then lets the agents whose
+// default paths it hits move away; undoes everything when one of them fails.
+bool Generator::commit(int i) {
+  const AgentState& start = (*from_)[i];
+  const std::span<const AgentState> path = chosen(i);
+  const std::size_t mark = reservation_.mark();
+  const std::size_t stack = planned_stack_.size();
+  reservation_.reserve(i, start, path);
+  planned_[i] = 1;
+  planned_stack_.push_back(i);
+  if (inherit(i)) return true;
+  reservation_.undo(mark);
+  while (planned_stack_.size() > stack) {
+    planned_[planned_stack_.back()] = 0;
+    planned_stack_.pop_back();
+  }
+  return false;
+}
+
+bool Generator::inherit(int i) {
+  bool ok = true;
+  const auto pairs = static_cast<std::int32_t>(touch_pairs_.size());
+  reservation_.for_each_cell((*from_)[i], chosen(i), [&](int c) {
+    for (std::int32_t k = touch_head_[c]; ok && k >= 0 && k < pairs && touch_pairs_[k].first == c; ++k) {
+      const int j = touch_pairs_[k].second;
+      if (j == i || planned_[j]) continue;
+      if (!reservation_.collides((*from_)[j], fallback(j))) continue;
+      ok = --subtree_budget_ >= 0 && plan(j);
+    }
+  });
+  return ok;
+}
+
+std::vector<float> initial_priorities(const Instance& instance, DistanceTables& dist) {
+  const int n = instance.num_agents();
+  std::vector<int> d(n);
+  int max_d = 0;
+  for (int i = 0; i < n; ++i) {
+    d[i] = dist.get(i, instance.starts[i]);
+    if (d[i] != DistanceTable::kUnreachable) max_d = std::max(max_d, d[i]);
+  }
+  std::vector<float> priorities(n);
+  for (int i = 0; i < n; ++i) {
+    const int di = std::min(d[i], max_d);
+    priorities[i] = static_cast<float>(di) / static_cast<float>(max_d + 1);
+  }
+  return priorities;
+}
+
+void update_priorities(const Config& q, const Config& goals, std::vector<float>& priorities) {
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q[i] != goals[i]) {
+      priorities[i] += 1.0f;
+    } else {
+      priorities[i] -= std::floor(priorities[i]);
+    }
+  }
+}
+
+std::vector<int> priority_order(const std::vector<float>& priorities) {
+  std::vector<int> order(priorities.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return priorities[a] > priorities[b]; });
+  return order;
+}
+
+Result solve(const Instance& instance, const SolveOptions& options) {
+  Result result;
+  DistanceTables dist(instance);
+  dist.warm_up(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), options.deadline);
+  if (options.deadline.expired()) {
+    result.status = SolveStatus::kTimeout;
+    return result;
+  }
+  long long soc_lb = 0;
+  for (int d : dist.start_distances()) {
+    if (d == DistanceTable::kUnreachable) return result;  // kFailed: a goal is unreachable
+    soc_lb += d;
+  }
+  Generator generator(instance, dist, options.params.pibt, options.seed);
+  std::vector<float> priorities = initial_priorities(instance, dist);
+  std::vector<Config> plan{instance.starts};
+  std::vector<Config> out;
+  SolveStatus status = SolveStatus::kSolved;
+  while (plan.back() != instance.goals) {
+    if (options.deadline.expired()) {
+      status = SolveStatus::kTimeout;
+      break;
+    }
+    if (static_cast<long long>(plan.size()) > kMaxSteps) {
+      status = SolveStatus::kFailed;
+      break;
+    }
+    const std::vector<int> order = priority_order(priorities);
+    if (!generator.generate(plan.back(), order, {}, out, options.deadline)) {
+      status = options.deadline.expired() ? SolveStatus::kTimeout : SolveStatus::kFailed;
+      break;
+    }
+    plan.push_back(out[0]);
+    update_priorities(plan.back(), instance.goals, priorities);
+  }
+  result.status = status;
+  result.stats.set("horizon", static_cast<long long>(generator.horizon()));
+  result.stats.set("steps", static_cast<long long>(plan.size()) - 1);
+  result.stats.set("generator_calls", generator.stats().calls);
+  result.stats.set("generator_failures", generator.stats().failures);
+  result.stats.set("pibt_calls", generator.stats().pibt_calls);
+  result.stats.set("soc_lb", soc_lb);
+  if (status == SolveStatus::kSolved) result.plan = std::move(plan);
+  return result;
+}
+
+}  // namespace mawpf::pibt

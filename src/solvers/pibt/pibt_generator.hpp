@@ -1,0 +1,141 @@
+#pragma once
+// PIBT for MAWPF (paper, Algorithm "PIBT for MAWPF"): a configuration
+// generator that gives every agent an L-step horizon path, and the
+// rolling-horizon `pibt` solver built on it.
+//
+// Generator semantics (decisions where the paper is open):
+//  - Candidates: HorizonPaths (all admissible L-step sequences, dead ends and
+//    unreachable last states dropped, optional pruning). Order: distance of
+//    the last state to the goal, then fewer moves, then a random tie-break
+//    from the generator's seeded rng.
+//  - Division sort: the ranking of an agent's candidates from its current
+//    state is kept per agent (one entry: the state it was last planned from)
+//    and is sorted lazily K at a time (nth_element + sort of the next K),
+//    only as far as some call has needed it. Ties of (distance, moves) are
+//    shuffled again on every call when first reached. Without division sort
+//    every call ranks all candidates with one full sort.
+//  - Default path of an agent = its stop path padded with stays (the analogue
+//    of "stay"); for an agent constrained to a first state c (LaCAM) it is c
+//    followed by the stop path of c. A failing agent falls back to it.
+//  - Priority inheritance: after agent i reserves a candidate, every unplanned
+//    agent whose default path collides with the reservations (SPEC 4, per step
+//    over the L steps) is planned recursively; if one fails, everything that
+//    subtree reserved is undone and i tries its next candidate. Each
+//    top-level call may spend at most 1000 nested calls (then inheritance
+//    in that subtree fails), which bounds the worst case of the undo search.
+//  - Collisions are checked against planned agents only, and every reserved
+//    path was checked against all reservations before it, so the output is
+//    collision-free among all agents. The default path is itself a candidate,
+//    so a top-level call can fail only when two default paths collide or a
+//    constraint is unsatisfiable; generate() then reports failure.
+//  - Variant classic: the same procedure with L = 1 (one-step successors,
+//    fallback = first step of the stop path).
+#include <cstdint>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "mawpf/search/distance_table.hpp"
+#include "solvers/pibt/horizon_paths.hpp"
+#include "solvers/pibt/horizon_reservation.hpp"
+#include "mawpf/solvers/pibt.hpp"
+
+namespace mawpf::pibt {
+
+struct Constraint {
+  int agent;
+  AgentState first;  // the agent's state in Q_1
+};
+
+struct GeneratorStats {
+  long long calls = 0;        // generate() calls
+  long long failures = 0;     // generate() calls that returned false
+  long long pibt_calls = 0;   // recursive PIBT(i) calls
+};
+
+class Generator {
+ public:
+  // `instance` and `dist` are not owned and must outlive the generator.
+  Generator(const Instance& instance, DistanceTables& dist, const PibtParams& params, std::uint64_t seed);
+
+  int horizon() const { return horizon_; }
+  // Plans Q_1..Q_L from `from` (written to out[0..L-1]), agents in `order`
+  // (decreasing priority). False when it failed (constraint unsatisfiable,
+  // colliding fallbacks, or the deadline passed); `out` is then meaningless.
+  bool generate(const Config& from, std::span<const int> order, std::span<const Constraint> constraints,
+                std::vector<Config>& out, const Deadline& deadline);
+  // True when the single step from -> to is collision-free (SPEC 4).
+  bool step_is_free(const Config& from, const Config& to);
+  const GeneratorStats& stats() const { return stats_; }
+
+ private:
+  std::span<AgentState> chosen(int i) { return {chosen_.data() + i * horizon_, static_cast<std::size_t>(horizon_)}; }
+  std::span<const AgentState> fallback(int i) const {
+    return {default_.data() + i * horizon_, static_cast<std::size_t>(horizon_)};
+  }
+  void setup(const Config& from, std::span<const Constraint> constraints);
+  void build_touch_index();
+  void teardown(std::span<const Constraint> constraints);
+  bool plan(int i);
+  bool plan_full_sort(int i, const CandidateSet& cands, std::size_t memo);
+  bool plan_division_sort(int i, const CandidateSet& cands, std::size_t memo);
+  bool try_candidate(int i, const CandidateSet& cands, std::uint64_t key, std::size_t memo);
+  bool path_is_free(int i, const CandidateSet& cands, std::size_t k, std::size_t memo);
+  bool commit(int i);
+  bool inherit(int i);
+  std::uint64_t make_key(DistanceTable& table, const CandidateSet& cands, std::size_t k, std::uint64_t salt);
+
+  // Division sort state of one agent: keys of its candidates from `start`,
+  // sorted in [0, sorted) and not smaller than that prefix beyond it.
+  struct Ranking {
+    std::uint32_t start = 0xFFFFFFFFu;
+    std::vector<std::uint64_t> keys;
+    std::size_t sorted = 0;
+  };
+  void refresh_ranking(int i, const CandidateSet& cands);
+  void extend_ranking(Ranking& r) const;
+
+  const Instance* instance_;
+  const MotionModel* model_;
+  DistanceTables* dist_;
+  PibtParams params_;
+  int horizon_;
+  int n_;
+  std::mt19937_64 rng_;
+  HorizonPaths paths_;
+  HorizonReservation reservation_;
+  GeneratorStats stats_;
+
+  // Per-call state (sized once, reset per call).
+  const Config* from_ = nullptr;
+  const Deadline* deadline_ = nullptr;
+  bool aborted_ = false;
+  long long subtree_budget_ = 0;  // nested calls left below the current top-level call
+  std::vector<std::uint8_t> planned_;
+  std::vector<std::int32_t> planned_stack_;
+  std::vector<AgentState> chosen_;   // [i*L + t]
+  std::vector<AgentState> default_;  // [i*L + t]
+  std::vector<AgentState> fixed_;
+  std::vector<std::uint8_t> has_fixed_;
+  std::vector<std::uint64_t> keys_;  // full sort: stack of keys of the active calls
+  std::vector<Ranking> rankings_;    // division sort: per agent
+  // Per active call, the collision status of each candidate-tree node (0
+  // unknown, 1 free, 2 collides): the reservations are the same for every
+  // candidate of one call, since a failed candidate undoes its subtree.
+  std::vector<std::uint8_t> memo_;
+  // Cell -> unplanned agents whose default path touches it (CSR over pairs).
+  std::vector<std::int32_t> touch_head_;
+  std::vector<std::pair<std::int32_t, std::int32_t>> touch_pairs_;  // (cell, agent)
+};
+
+// Dynamic priorities as in PIBT/LaCAM: start at a fractional tie-breaker
+// (distance to goal, scaled into [0, 1)), +1 per step away from the goal,
+// back to the fraction at the goal.
+std::vector<float> initial_priorities(const Instance& instance, DistanceTables& dist);
+void update_priorities(const Config& q, const Config& goals, std::vector<float>& priorities);
+// Agents by decreasing priority (ties: lower index first).
+std::vector<int> priority_order(const std::vector<float>& priorities);
+
+// The rolling-horizon PIBT solver: generate L configurations, commit Q_1.
+
+}  // namespace mawpf::pibt
