@@ -3,6 +3,7 @@
 #include <numeric>
 #include <memory>
 #include <set>
+#include <string_view>
 #include <vector>
 
 #include "cli/cli_common.hpp"
@@ -23,6 +24,7 @@ struct SolveFlags {
   double seconds = 10.0;
   std::uint64_t seed = 0;
   int verbosity = 0;
+  int threads = default_threads();
   ModelFlags model;
   SolverParams params;
   bool no_prune = false, no_division_sort = false;
@@ -104,12 +106,12 @@ ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const
   return file;
 }
 
-// LB: the solver's own figure when it reports one (every solver of this
-// build has the start distances in its tables already), else computed here
-// on two threads with at most two tables alive.
-long long compute_lower_bound(const Instance& instance, const Stats& stats) {
-  if (const std::string* reported = stats.find("soc_lb")) return std::stoll(*reported);
-  const std::vector<int> distances = start_distances_low_memory(instance, 2);
+// LB: the solver's own figure when it reports one (every solver reports it
+// once its tables are warm), else (deadline or unreachable goal before that)
+// computed here on --threads threads with at most that many tables alive.
+long long compute_lower_bound(const Instance& instance, const Result& result, int threads) {
+  if (result.soc_lb) return *result.soc_lb;
+  const std::vector<int> distances = start_distances_low_memory(instance, threads);
   return std::accumulate(distances.begin(), distances.end(), 0LL);
 }
 
@@ -121,10 +123,16 @@ int run_solve(const SolveFlags& f, Streams io) {
   Instance instance = build_instance(grid, scenario, f.agents, params, f.seed);
   instance.map_file = f.map;
 
-  SolveOptions options{Deadline(f.seconds * 1000.0), f.seed, f.verbosity, f.params};
+  SolveOptions options;
+  options.deadline = Deadline(f.seconds * 1000.0);
+  options.seed = f.seed;
+  options.verbosity = f.verbosity;
+  options.params = f.params;
   options.params.pibt.prune = !f.no_prune;
   options.params.pibt.division_sort = !f.no_division_sort;
   options.params.pibt.variant = f.pibt_variant == "classic" ? PibtVariant::kClassic : PibtVariant::kMultiStep;
+  options.threads = f.threads;
+  options.log = [&io](std::string_view line) { io.err << line << "\n"; };
   Result result = solve(f.solver, instance, options);
   const double comp_time_ms = options.deadline.elapsed_ms();
 
@@ -139,14 +147,13 @@ int run_solve(const SolveFlags& f, Streams io) {
       result.plan.clear();
     }
   }
-  const long long lower_bound = compute_lower_bound(instance, result.stats);
+  const long long lower_bound = compute_lower_bound(instance, result, options.threads);
   ResultFile file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
   std::vector<std::pair<std::string, std::string>> extra = {
       {"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}, {"scen_file", f.scen}};
   if (self_check != "ok") extra.push_back({"self_check", self_check});
-  for (const auto& kv : result.stats.entries()) {
-    if (kv.first != "soc_lb") extra.push_back(kv);
-  }
+  if (result.soc_lb && !result.soc_lb_exact) extra.push_back({"soc_lb_exact", "0"});
+  for (const auto& kv : result.stats.entries()) extra.push_back(kv);
   write_text_file(f.output, format_result(file, *grid, extra));
   if (f.verbosity >= 1) {
     io.out << "solver=" << f.solver << " status=" << to_string(result.status) << " soc=" << file.soc
@@ -175,6 +182,9 @@ Action add_solve(CLI::App& app) {
       ->check(CLI::IsMember({"forbid", "allow"}));
   app.add_option("-o,--output", f.output, "result file")->capture_default_str();
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")->capture_default_str();
+  app.add_option("--threads", f.threads, "threads for the distance tables (default: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
   add_solver_flags(app, f);
   return [flags](Streams io) { return run_solve(*flags, io); };
 }

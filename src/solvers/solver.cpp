@@ -1,8 +1,12 @@
 #include "mawpf/solvers/solver.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <thread>
 
 namespace mawpf {
+
+int default_threads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 std::string to_string(SolveStatus status) {
   switch (status) {

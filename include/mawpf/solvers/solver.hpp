@@ -1,7 +1,10 @@
 #pragma once
 // The one solver interface: Result solve(const Instance&, const SolveOptions&).
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -11,11 +14,25 @@
 
 namespace mawpf {
 
+// All cores of the machine (std::thread::hardware_concurrency()), at least 1.
+int default_threads();
+
+// Receives one progress line (no trailing newline) from a solver.
+using LogFn = std::function<void(std::string_view line)>;
+
 struct SolveOptions {
   Deadline deadline;
   std::uint64_t seed = 0;
   int verbosity = 0;
   SolverParams params;
+  // Threads for the distance-table warm-up (the only parallel part of every
+  // solver); values below 1 count as 1.
+  int threads = default_threads();
+  // Where progress lines go (the CLI sets its error stream); empty: nowhere.
+  LogFn log;
+
+  // True when a line of this verbosity level is wanted and has somewhere to go.
+  bool logs(int level) const { return verbosity >= level && static_cast<bool>(log); }
 };
 
 enum class SolveStatus : std::uint8_t {
@@ -42,6 +59,10 @@ class Stats {
 struct Result {
   std::vector<Config> plan;  // Q_0 .. Q_k when solved, else empty
   SolveStatus status = SolveStatus::kFailed;
+  // LB of SPEC 5 (sum of c*_i) when the solver got that far; soc_lb_exact is
+  // false when a smaller valid lower bound stands in for it (SPEC 6).
+  std::optional<long long> soc_lb;
+  bool soc_lb_exact = true;
   Stats stats;
 };
 

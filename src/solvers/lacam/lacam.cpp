@@ -1,15 +1,14 @@
 #include "mawpf/solvers/lacam.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <deque>
 #include <limits>
 #include <random>
-#include <thread>
 #include <unordered_set>
 
-#include "mawpf/search/distance_table.hpp"
+#include "mawpf/util/shuffle.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
+#include "solvers/solver_setup.hpp"
 
 namespace mawpf::lacam {
 namespace {
@@ -76,7 +75,8 @@ class Search {
   const MotionModel* model_;
   int n_;
   bool macro_;
-  DistanceTables dist_;
+  SolverSetup setup_;
+  DistanceTables& dist_;
   pibt::Generator generator_;
   std::mt19937_64 rng_;
 
@@ -94,7 +94,6 @@ class Search {
   std::vector<pibt::Constraint> constraints_;
   Config fixed_config_;
   long long checks_ = 0, check_failures_ = 0;
-  long long soc_lb_ = -1;  // sum of c*_i once known
 
   // Restarts on stagnation: when `patience_` PIBT calls pass without a new
   // node of smaller h (sum of distances to goal), the root is pushed on top
@@ -113,7 +112,8 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       model_(instance.model.get()),
       n_(instance.num_agents()),
       macro_(options.params.lacam.macro),
-      dist_(instance),
+      setup_(instance, options),
+      dist_(setup_.tables()),
       generator_(instance, dist_, options.params.pibt, options.seed),
       rng_(options.seed ^ 0x6c6163616d4d4157ULL),
       explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}) {}
@@ -231,7 +231,7 @@ void Search::expand_low(std::int32_t id, std::size_t low, int depth) {
     if (table.get(next) == DistanceTable::kUnreachable) return;
     tree.push_back(LowNode{static_cast<std::int32_t>(low), model_->index(next)});
   });
-  std::shuffle(tree.begin() + first, tree.end(), rng_);
+  portable_shuffle(tree.begin() + first, tree.end(), rng_);
   low_nodes_ += static_cast<long long>(tree.size()) - first;
 }
 
@@ -271,8 +271,7 @@ std::vector<Config> Search::backtrack(std::int32_t id) const {
 }
 
 Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
-  Result result;
-  result.status = status;
+  Result result = setup_.make_result(status);
   if (status == SolveStatus::kSolved) result.plan = std::move(plan);
   const auto& g = generator_.stats();
   result.stats.set("horizon", static_cast<long long>(generator_.horizon()));
@@ -283,19 +282,11 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("generator_failures", g.failures + check_failures_);
   result.stats.set("pibt_calls", g.pibt_calls);
   result.stats.set("restarts", restarts_);
-  if (soc_lb_ >= 0) result.stats.set("soc_lb", soc_lb_);
   return result;
 }
 
 Result Search::run() {
-  dist_.warm_up(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), options_->deadline);
-  if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
-  long long lb = 0;
-  for (int d : dist_.start_distances()) {
-    if (d == DistanceTable::kUnreachable) return finish(SolveStatus::kUnsolvable, {});
-    lb += d;
-  }
-  soc_lb_ = lb;
+  if (const auto stop = setup_.prepare()) return finish(*stop, {});
   add_node({instance_->starts}, -1);
   std::vector<Config> edge;
   while (!open_.empty()) {

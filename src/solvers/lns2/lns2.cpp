@@ -3,39 +3,20 @@
 #include "mawpf/solvers/lns2.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <numeric>
 #include <random>
+#include <string>
 #include <utility>
 
-#include "solvers/lns2/collision_graph.hpp"
-#include "mawpf/search/distance_table.hpp"
-#include "solvers/lns2/lns_neighborhood.hpp"
 #include "mawpf/search/reservation_table.hpp"
-#include "solvers/lns2/soft_astar.hpp"
 #include "mawpf/search/space_time_astar.hpp"
+#include "mawpf/util/shuffle.hpp"
+#include "solvers/lns2/collision_graph.hpp"
+#include "solvers/lns2/lns_neighborhood.hpp"
+#include "solvers/lns2/soft_astar.hpp"
+#include "solvers/solver_setup.hpp"
 
 namespace mawpf::lns2 {
 namespace {
-
-// Least t from which the path rests at its last state (SPEC 5 cost).
-int path_cost(const Path& p) {
-  int t = static_cast<int>(p.size()) - 1;
-  while (t > 0 && p[t - 1] == p.back()) --t;
-  return t;
-}
-
-// Q_0..Q_k with k the longest path; agents that arrived earlier stay at their goals.
-std::vector<Config> joint_plan(const std::vector<Path>& paths) {
-  std::size_t length = 1;
-  for (const Path& p : paths) length = std::max(length, p.size());
-  std::vector<Config> plan(length, Config(paths.size()));
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    for (std::size_t t = 0; t < length; ++t)
-      plan[t][i] = paths[i][std::min(t, paths[i].size() - 1)];
-  }
-  return plan;
-}
 
 enum class Outcome : std::uint8_t { kDone, kTimeout };
 
@@ -46,7 +27,8 @@ class Solver {
         options_(options),
         params_(options.params.lns2),
         n_(instance.num_agents()),
-        tables_(instance),
+        setup_(instance, options),
+        tables_(setup_.tables()),
         table_(*instance.model),
         pool_(*instance.model, n_),
         graph_(n_),
@@ -63,7 +45,6 @@ class Solver {
   bool iterations_left() const {
     return params_.max_iterations <= 0 || iterations_ < params_.max_iterations;
   }
-  bool compute_distances(Result& result);
   Outcome initial_solution();
   Outcome repair_iteration();
   Outcome refine_iteration(bool& stop);
@@ -91,13 +72,14 @@ class Solver {
   const SolveOptions& options_;
   const Lns2Params params_;
   const int n_;
-  DistanceTables tables_;
+  SolverSetup setup_;
+  DistanceTables& tables_;
   ReservationTable table_;
   PathPool pool_;
   CollisionGraph graph_;
   std::mt19937_64 rng_;
   AdaptiveSelector repair_selector_, refine_selector_;
-  std::vector<int> distances_;  // c*_i
+  std::vector<int> distances_;  // c*_i (a copy of the setup's)
   std::vector<char> tabu_;      // refine: agents already used as random-walk seeds
   int iterations_ = 0, refine_iterations_ = 0, initial_collisions_ = -1;
   std::int64_t expansions_ = 0;
@@ -106,28 +88,9 @@ class Solver {
   std::string collisions_over_time_;
 };
 
-bool Solver::compute_distances(Result& result) {
-  for (int i = 0; i < n_; ++i) {
-    if (deadline().expired()) {
-      result.status = SolveStatus::kTimeout;
-      return false;
-    }
-    distances_.push_back(tables_.get(i, instance_.starts[i]));
-    if (distances_.back() == DistanceTable::kUnreachable) {
-      result.status = SolveStatus::kUnsolvable;
-      return false;
-    }
-  }
-  return true;
-}
-
 // Soft PP in PP's default order (decreasing c*, ties by lower index).
 Outcome Solver::initial_solution() {
-  std::vector<int> order(n_);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return distances_[a] > distances_[b]; });
-  for (int agent : order) {
+  for (int agent : setup_.default_order()) {
     SoftAStarResult r = plan_soft(agent, nullptr);
     if (r.status != AStarStatus::kFound) return Outcome::kTimeout;  // kNoPath: excluded by c* < inf
     commit(agent, std::move(r.path));
@@ -212,7 +175,7 @@ Outcome Solver::repair_iteration() {
   const int old_pairs = edges_touching(agents);
   std::vector<Path> old_paths = destroy(agents);
   std::vector<int> order = agents;
-  shuffle_agents(order, rng_);
+  portable_shuffle(order, rng_);
   std::vector<std::pair<int, int>> new_pairs;
   bool complete = true, timeout = false;
   for (int a : order) {
@@ -241,10 +204,11 @@ Outcome Solver::repair_iteration() {
   repair_selector_.update(gain, static_cast<int>(agents.size()));
   ++iterations_;
   if (gain > 0) sample_collisions();
-  if (options_.verbosity >= 2) {
-    std::fprintf(stderr, "lns2: iteration %d %s |N|=%zu pairs %d -> %zu %s, colliding pairs %d\n",
-                 iterations_, to_string(kind).c_str(), agents.size(), old_pairs, new_pairs.size(),
-                 accept ? "accepted" : "rejected", graph_.num_pairs());
+  if (options_.logs(2)) {
+    options_.log("lns2: iteration " + std::to_string(iterations_) + " " + to_string(kind) +
+                 " |N|=" + std::to_string(agents.size()) + " pairs " + std::to_string(old_pairs) +
+                 " -> " + std::to_string(new_pairs.size()) + (accept ? " accepted" : " rejected") +
+                 ", colliding pairs " + std::to_string(graph_.num_pairs()));
   }
   return timeout ? Outcome::kTimeout : Outcome::kDone;
 }
@@ -297,7 +261,7 @@ Outcome Solver::refine_iteration(bool& stop) {
   std::vector<Path> old_paths = destroy(agents);
   for (const Path& p : old_paths) old_soc += path_cost(p);
   std::vector<int> order = agents;
-  shuffle_agents(order, rng_);
+  portable_shuffle(order, rng_);
   bool complete = true, timeout = false;
   for (int a : order) {
     AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
@@ -355,8 +319,9 @@ void Solver::write_stats(Result& result) const {
 }
 
 Result Solver::run() {
-  Result result;
-  if (!compute_distances(result)) return result;
+  if (const auto stop = setup_.prepare()) return setup_.make_result(*stop);
+  distances_ = setup_.start_distances();
+  Result result = setup_.make_result(SolveStatus::kFailed);
   Outcome outcome = initial_solution();
   while (outcome == Outcome::kDone && graph_.num_pairs() > 0 && iterations_left() &&
          !deadline().expired()) {
@@ -377,11 +342,11 @@ Result Solver::run() {
     result.status = deadline().expired() ? SolveStatus::kTimeout : SolveStatus::kFailed;
   }
   write_stats(result);
-  if (options_.verbosity >= 1) {
-    std::fprintf(stderr,
-                 "lns2: %s after %d iterations, initial pairs %d, final pairs %d, weights %s\n",
-                 to_string(result.status).c_str(), iterations_, initial_collisions_,
-                 graph_.num_pairs(), repair_selector_.describe().c_str());
+  if (options_.logs(1)) {
+    options_.log("lns2: " + to_string(result.status) + " after " + std::to_string(iterations_) +
+                 " iterations, initial pairs " + std::to_string(initial_collisions_) +
+                 ", final pairs " + std::to_string(graph_.num_pairs()) + ", weights " +
+                 repair_selector_.describe());
   }
   return result;
 }

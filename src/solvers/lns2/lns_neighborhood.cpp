@@ -195,8 +195,4 @@ std::string AdaptiveSelector::describe() const {
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-void shuffle_agents(std::vector<int>& agents, std::mt19937_64& rng) {
-  for (std::size_t i = agents.size(); i > 1; --i) std::swap(agents[i - 1], agents[rng() % i]);
-}
-
 }  // namespace mawpf

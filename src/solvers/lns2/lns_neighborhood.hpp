@@ -83,7 +83,5 @@ class AdaptiveSelector {
 
 // A uniform double in [0, 1) from 53 bits of the generator.
 double uniform01(std::mt19937_64& rng);
-// Fisher-Yates with the raw generator output (std::shuffle's algorithm is unspecified).
-void shuffle_agents(std::vector<int>& agents, std::mt19937_64& rng);
 
 }  // namespace mawpf

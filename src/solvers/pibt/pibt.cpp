@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <thread>
+
+#include "solvers/solver_setup.hpp"
 
 namespace mawpf::pibt {
 namespace {
@@ -322,18 +323,10 @@ std::vector<int> priority_order(const std::vector<float>& priorities) {
 }
 
 Result solve(const Instance& instance, const SolveOptions& options) {
-  Result result;
-  DistanceTables dist(instance);
-  dist.warm_up(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), options.deadline);
-  if (options.deadline.expired()) {
-    result.status = SolveStatus::kTimeout;
-    return result;
-  }
-  long long soc_lb = 0;
-  for (int d : dist.start_distances()) {
-    if (d == DistanceTable::kUnreachable) return result;  // kFailed: a goal is unreachable
-    soc_lb += d;
-  }
+  SolverSetup setup(instance, options);
+  if (const auto stop = setup.prepare()) return setup.make_result(*stop);
+  Result result = setup.make_result(SolveStatus::kFailed);
+  DistanceTables& dist = setup.tables();
   Generator generator(instance, dist, options.params.pibt, options.seed);
   std::vector<float> priorities = initial_priorities(instance, dist);
   std::vector<Config> plan{instance.starts};
@@ -362,7 +355,6 @@ Result solve(const Instance& instance, const SolveOptions& options) {
   result.stats.set("generator_calls", generator.stats().calls);
   result.stats.set("generator_failures", generator.stats().failures);
   result.stats.set("pibt_calls", generator.stats().pibt_calls);
-  result.stats.set("soc_lb", soc_lb);
   if (status == SolveStatus::kSolved) result.plan = std::move(plan);
   return result;
 }

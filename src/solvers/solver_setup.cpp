@@ -1,0 +1,59 @@
+#include "solvers/solver_setup.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace mawpf {
+
+SolverSetup::SolverSetup(const Instance& instance, const SolveOptions& options)
+    : instance_(&instance), options_(&options), tables_(instance) {}
+
+std::optional<SolveStatus> SolverSetup::prepare() {
+  tables_.warm_up(std::max(1, options_->threads), options_->deadline);
+  // A warm-up cut short leaves tables unfinished: reading c* now would
+  // finish them past the deadline.
+  if (options_->deadline.expired()) return SolveStatus::kTimeout;
+  distances_ = tables_.start_distances();
+  for (int d : distances_) {
+    if (d == DistanceTable::kUnreachable) return SolveStatus::kUnsolvable;
+  }
+  lower_bound_ = std::accumulate(distances_.begin(), distances_.end(), 0LL);
+  prepared_ = true;
+  return std::nullopt;
+}
+
+std::vector<int> SolverSetup::default_order() const {
+  std::vector<int> order(distances_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return distances_[a] > distances_[b]; });
+  return order;
+}
+
+Result SolverSetup::make_result(SolveStatus status) const {
+  Result result;
+  result.status = status;
+  if (prepared_) {
+    result.soc_lb = lower_bound_;
+    result.soc_lb_exact = true;
+  }
+  return result;
+}
+
+std::vector<Config> joint_plan(const std::vector<Path>& paths) {
+  std::size_t length = 1;
+  for (const Path& p : paths) length = std::max(length, p.size());
+  std::vector<Config> plan(length, Config(paths.size()));
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (std::size_t t = 0; t < length; ++t) plan[t][i] = paths[i][std::min(t, paths[i].size() - 1)];
+  }
+  return plan;
+}
+
+int path_cost(const Path& path) {
+  int t = static_cast<int>(path.size()) - 1;
+  while (t > 0 && path[t - 1] == path.back()) --t;
+  return t;
+}
+
+}  // namespace mawpf
