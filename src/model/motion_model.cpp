@@ -4,8 +4,6 @@
 
 namespace mawpf {
 
-std::string to_string(FollowerMode mode) { return mode == FollowerMode::kForbid ? "forbid" : "allow"; }
-
 MotionModel::MotionModel(const Grid& grid, ModelParams params)
     : grid_(&grid),
       params_(params),

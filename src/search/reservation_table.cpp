@@ -6,6 +6,7 @@ namespace mawpf {
 
 ReservationTable::ReservationTable(const MotionModel& model)
     : model_(&model),
+      rule_(model.params()),
       holds_(model.grid().num_cells()),
       last_step_(model.grid().num_cells(), -1) {}
 
@@ -24,10 +25,10 @@ const ReservationTable::CellSlots* ReservationTable::find(int t, int cell) const
   return it == slots_.end() ? nullptr : &it->second;
 }
 
-void ReservationTable::update_slot(int agent, int t, int cell, bool entered, int delta) {
+void ReservationTable::update_slot(int agent, int t, int cell, bool claimed, int delta) {
   const std::uint64_t k = key(t, cell);
   CellSlots& cs = slots_[k];
-  Slot& slot = entered ? cs.entered : cs.departed;
+  Slot& slot = claimed ? cs.claimed : cs.departed;
   slot.count += delta;
   slot.agent_sum += static_cast<std::int64_t>(delta) * agent;
   if (static_cast<int>(entries_per_step_.size()) <= t) entries_per_step_.resize(t + 1, 0);
@@ -49,13 +50,9 @@ void ReservationTable::update_slot(int agent, int t, int cell, bool entered, int
 
 void ReservationTable::update_step(int agent, int t, const AgentState& from, const AgentState& to,
                                    int delta) {
-  if (from.cell == to.cell) {
-    update_slot(agent, t, from.cell, /*entered=*/true, delta);
-    return;
-  }
-  model_->for_each_swept_cell(from.cell, to.cell, [&](int c) {
-    update_slot(agent, t, c, /*entered=*/c != from.cell, delta);
-  });
+  rule_.for_each_claim(
+      model_->footprint(from, to), [&](int c) { update_slot(agent, t, c, /*claimed=*/true, delta); },
+      [&](int c) { update_slot(agent, t, c, /*claimed=*/false, delta); });
 }
 
 void ReservationTable::set_hold(int agent, int cell, int from, bool add) {
@@ -86,47 +83,57 @@ void ReservationTable::remove_path(int agent, const Path& path) {
   set_hold(agent, path.back().cell, static_cast<int>(path.size()) - 1, false);
 }
 
-template <class F>
-void ReservationTable::visit_conflicts(int agent, int t, const AgentState& from,
-                                       const AgentState& to, F&& on_conflict) const {
-  const bool allow = model_->params().follower == FollowerMode::kAllow;
-  const bool moved = from.cell != to.cell;
-  bool go_on = true;
-  model_->for_each_swept_cell(from.cell, to.cell, [&](int c) {
-    if (!go_on) return;
-    // Allow mode compares Entered sets only: the start cell of a move is not
-    // entered, so another agent may enter it (following).
-    if (allow && moved && c == from.cell) return;
-    const CellSlots* cs = find(t, c);
-    bool hit = held_by_other(agent, t, c);
-    if (cs != nullptr) {
-      hit = hit || cs->entered.used_by_other(agent) || (!allow && cs->departed.used_by_other(agent));
+// The table as CollisionRule's index for one agent and step: the other
+// agents' claims, departures and goal-holds. Remembers the last slot looked
+// up, as the rule asks about the same cell twice in a row.
+class ReservationTable::View {
+ public:
+  View(const ReservationTable& table, int agent, int t) : table_(&table), agent_(agent), t_(t) {}
+
+  bool claimed(int cell) const {
+    if (table_->held_by_other(agent_, t_, cell)) return true;
+    const CellSlots* cs = slots(cell);
+    return cs != nullptr && cs->claimed.used_by_other(agent_);
+  }
+  int departer(int cell) const {
+    const CellSlots* cs = slots(cell);
+    if (cs == nullptr || !cs->departed.used_by_other(agent_)) return CollisionRule::kNone;
+    const int j = cs->departed.single_other(agent_);
+    return j < 0 ? CollisionRule::kSeveral : j;
+  }
+  // Goal-holds never depart, so they take no part in a swap: slots only.
+  bool claims(int agent, int cell) const {
+    const CellSlots* cs = slots(cell);
+    if (cs == nullptr || !cs->claimed.used_by_other(agent_)) return false;
+    const int k = cs->claimed.single_other(agent_);
+    // With several users in a slot the owners are unknown: conservative.
+    return agent == CollisionRule::kSeveral || k < 0 || k == agent;
+  }
+
+ private:
+  const CellSlots* slots(int cell) const {
+    if (cell != cached_cell_) {
+      cached_cell_ = cell;
+      cached_ = table_->find(t_, cell);
     }
-    if (hit) go_on = on_conflict();
-    if (!go_on || !allow || !moved || cs == nullptr || !cs->departed.used_by_other(agent)) return;
-    // Swap: an agent j departs from c (c in Entered_i) and enters our start.
-    const CellSlots* back = find(t, from.cell);
-    if (back == nullptr || !back->entered.used_by_other(agent)) return;
-    const int j = cs->departed.single_other(agent), k = back->entered.single_other(agent);
-    // With several users in a slot the owners are unknown: count it (conservative).
-    if (j < 0 || k < 0 || j == k) go_on = on_conflict();
-  });
-}
+    return cached_;
+  }
+
+  const ReservationTable* table_;
+  int agent_, t_;
+  mutable int cached_cell_ = -1;
+  mutable const CellSlots* cached_ = nullptr;
+};
 
 bool ReservationTable::is_step_free(int agent, int t, const AgentState& from,
                                     const AgentState& to) const {
-  bool free = true;
-  visit_conflicts(agent, t, from, to, [&] {
-    free = false;
-    return false;
-  });
-  return free;
+  return !rule_.collides(model_->footprint(from, to), View(*this, agent, t));
 }
 
 int ReservationTable::count_conflicts(int agent, int t, const AgentState& from,
                                       const AgentState& to) const {
   int count = 0;
-  visit_conflicts(agent, t, from, to, [&] {
+  rule_.visit_collisions(model_->footprint(from, to), View(*this, agent, t), [&] {
     ++count;
     return true;
   });

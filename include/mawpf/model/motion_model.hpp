@@ -1,13 +1,15 @@
 #pragma once
 // The one owner of the MAWPF kinematics (SPEC sections 3 and 5): motion
 // primitives per (heading, speed), successors and predecessors of a state,
-// swept cells of a step, and the stop path. Solvers and the validator share it.
+// swept cells and footprint of a step, and the stop path. Solvers and the
+// validator share it (the validator only its geometry).
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "mawpf/model/grid.hpp"
 #include "mawpf/model/state.hpp"
+#include "mawpf/model/step_footprint.hpp"
 
 namespace mawpf {
 
@@ -106,6 +108,15 @@ class MotionModel {
     }
   }
   std::vector<int> swept_cells(int from, int to) const;
+
+  // The cells of the legal step from -> to (SPEC 3: the agent first advances
+  // from.speed cells along from.heading, then changes speed), for the
+  // collision rule of step_footprint.hpp. Staying on the cell (also the
+  // goal-hold step last -> last) occupies the start cell only.
+  StepFootprint footprint(const AgentState& from, const AgentState& to) const {
+    if (from.cell == to.cell) return StepFootprint{from.cell, 0, 0};
+    return StepFootprint{from.cell, delta_[params_.direction(from.heading) & 3], from.speed};
+  }
 
   // Stop path: forward+decelerate until v = 0. Returns the states after s
   // (empty when v = 0). `stop_path_is_free` tells whether all its swept cells

@@ -3,13 +3,11 @@
 // prioritized planning and other solvers that plan one agent against others.
 //
 // Step t is the transition Q_t -> Q_{t+1}. For every reserved step the table
-// records, per cell, which agents *enter* it (Entered_j of SPEC 4: the swept
-// cells except the start cell when the agent changes cell, else its cell) and
-// which agents *depart* from it (the start cell of a step that changes cell).
-// Entered plus departed is exactly Swept_j, so one representation answers both
-// follower modes: forbid tests swept-vs-swept, allow tests entered-vs-entered
-// and swaps. After its path ends at T_j an agent holds its goal cell forever
-// ("goal-hold"): it sweeps and enters that cell at every step t >= T_j.
+// records, per cell, which agents claim it and which depart from it, as the
+// model's CollisionRule says (model/step_footprint.hpp); queries ask the same
+// rule, so the table holds no collision rule of its own. After its path ends
+// at T_j an agent holds its goal cell forever ("goal-hold"): it claims that
+// cell at every step t >= T_j.
 //
 // Storage is a hash map keyed by (t, cell), so memory grows with the reserved
 // cells, not with horizon x map size. Each slot keeps a count and the sum of
@@ -24,6 +22,7 @@
 
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/model/state.hpp"
+#include "mawpf/model/step_footprint.hpp"
 
 namespace mawpf {
 
@@ -31,7 +30,7 @@ class ReservationTable {
  public:
   static constexpr int kNever = std::numeric_limits<int>::max();
 
-  // `model` is not owned and must outlive the table; its follower mode
+  // `model` is not owned and must outlive the table; its collision rule
   // decides what a collision is.
   explicit ReservationTable(const MotionModel& model);
 
@@ -51,7 +50,7 @@ class ReservationTable {
   int count_conflicts(int agent, int t, const AgentState& from, const AgentState& to) const;
 
   // Last step at which any reserved path (any agent, goal-holds excluded)
-  // sweeps `cell`; -1 when none does.
+  // sweeps `cell` (claims or departs from it); -1 when none does.
   int last_reserved_step(int cell) const;
   // Earliest time T at which `agent` may end at `cell` and hold it forever
   // without a later reservation crossing it; kNever when another agent holds
@@ -78,10 +77,11 @@ class ReservationTable {
     }
   };
   struct CellSlots {
-    Slot entered;
+    Slot claimed;
     Slot departed;
-    bool empty() const { return entered.count == 0 && departed.count == 0; }
+    bool empty() const { return claimed.count == 0 && departed.count == 0; }
   };
+  class View;  // the index that CollisionRule::visit_collisions reads
   struct Hold {
     int agent = -1;
     int from = kNever;
@@ -102,18 +102,15 @@ class ReservationTable {
   const CellSlots* find(int t, int cell) const;
   // Adds `delta` (+1 or -1) of `agent` to every slot of one step.
   void update_step(int agent, int t, const AgentState& from, const AgentState& to, int delta);
-  void update_slot(int agent, int t, int cell, bool entered, int delta);
+  void update_slot(int agent, int t, int cell, bool claimed, int delta);
   void set_hold(int agent, int cell, int from, bool add);
-  // Visits each collision of one step; stops when `on_conflict` returns false.
-  template <class F>
-  void visit_conflicts(int agent, int t, const AgentState& from, const AgentState& to,
-                       F&& on_conflict) const;
   bool held_by_other(int agent, int t, int cell) const {
     const Hold& h = holds_[cell];
     return h.agent >= 0 && h.agent != agent && t >= h.from;
   }
 
   const MotionModel* model_;
+  CollisionRule rule_;
   std::unordered_map<std::uint64_t, CellSlots, KeyHash> slots_;
   std::vector<Hold> holds_;             // per cell
   std::vector<int> last_step_;          // per cell: last step with a slot, -1 if none

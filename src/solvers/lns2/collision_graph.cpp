@@ -1,69 +1,23 @@
 #include "solvers/lns2/collision_graph.hpp"
 
 #include <algorithm>
-#include <array>
 
 namespace mawpf {
 namespace {
-
-// Swept cells of one step (at most Vmax + 1 <= 17 of them) and its start cell.
-struct Sweep {
-  std::array<int, 17> cells;
-  int size = 0;
-  int start = -1;
-  bool moved = false;
-};
-
-Sweep sweep_of(const MotionModel& model, const AgentState& from, const AgentState& to) {
-  Sweep s;
-  s.start = from.cell;
-  s.moved = from.cell != to.cell;
-  model.for_each_swept_cell(from.cell, to.cell, [&](int c) {
-    if (s.size < static_cast<int>(s.cells.size())) s.cells[s.size++] = c;
-  });
-  return s;
-}
-
-bool sweeps(const Sweep& s, int cell) {
-  for (int k = 0; k < s.size; ++k) {
-    if (s.cells[k] == cell) return true;
-  }
-  return false;
-}
-
-// Entered set of SPEC 4: the swept cells without the start cell when the agent moved.
-bool enters(const Sweep& s, int cell) { return (!s.moved || cell != s.start) && sweeps(s, cell); }
-
-bool sweeps_collide(const Sweep& a, const Sweep& b, FollowerMode mode) {
-  if (mode == FollowerMode::kForbid) {
-    for (int k = 0; k < a.size; ++k) {
-      if (sweeps(b, a.cells[k])) return true;
-    }
-    return false;
-  }
-  for (int k = 0; k < a.size; ++k) {
-    if (enters(a, a.cells[k]) && enters(b, a.cells[k])) return true;
-  }
-  return enters(a, b.start) && enters(b, a.start);  // swap
-}
 
 // The agent's state at time t, holding the last state after the path ends.
 const AgentState& state_at(const Path& p, std::size_t t) { return p[std::min(t, p.size() - 1)]; }
 
 }  // namespace
 
-bool steps_collide(const MotionModel& model, const AgentState& fi, const AgentState& ti,
-                   const AgentState& fj, const AgentState& tj) {
-  return sweeps_collide(sweep_of(model, fi, ti), sweep_of(model, fj, tj), model.params().follower);
-}
-
 int first_collision(const MotionModel& model, const Path& a, const Path& b) {
   if (a.empty() || b.empty()) return -1;
+  const CollisionRule rule(model.params());
   // With a single state each, step 0 (both staying) still tells whether they share a cell.
   const std::size_t steps = std::max<std::size_t>(1, std::max(a.size(), b.size()) - 1);
   for (std::size_t t = 0; t < steps; ++t) {
-    if (steps_collide(model, state_at(a, t), state_at(a, t + 1), state_at(b, t),
-                      state_at(b, t + 1))) {
+    if (rule.collide(model.footprint(state_at(a, t), state_at(a, t + 1)),
+                     model.footprint(state_at(b, t), state_at(b, t + 1)))) {
       return static_cast<int>(t);
     }
   }
@@ -129,7 +83,7 @@ void PathPool::index_path(int agent, const Path& path, bool add) {
   if (path.empty()) return;
   std::vector<int> cells = {path.back().cell};
   for (std::size_t t = 0; t + 1 < path.size(); ++t) {
-    model_->for_each_swept_cell(path[t].cell, path[t + 1].cell, [&](int c) { cells.push_back(c); });
+    model_->footprint(path[t], path[t + 1]).for_each_swept([&](int c) { cells.push_back(c); });
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
@@ -179,7 +133,7 @@ void PathPool::for_each_candidate(int agent, const Path& path, F&& f) const {
   };
   visit_cell(path.back().cell);
   for (std::size_t t = 0; t + 1 < path.size(); ++t) {
-    model_->for_each_swept_cell(path[t].cell, path[t + 1].cell, visit_cell);
+    model_->footprint(path[t], path[t + 1]).for_each_swept(visit_cell);
   }
 }
 
@@ -199,11 +153,13 @@ std::vector<int> PathPool::colliding_with(int agent, const Path& path) const {
 std::vector<int> PathPool::colliding_with_step(int agent, int t, const AgentState& from,
                                                const AgentState& to) const {
   const Path step = {from, to};
+  const StepFootprint mine = model_->footprint(from, to);
+  const CollisionRule rule(model_->params());
   std::vector<int> out;
   for_each_candidate(agent, step, [&](int j) {
     const Path& p = paths_[j];
     const auto tt = static_cast<std::size_t>(t);
-    if (steps_collide(*model_, from, to, state_at(p, tt), state_at(p, tt + 1))) out.push_back(j);
+    if (rule.collide(mine, model_->footprint(state_at(p, tt), state_at(p, tt + 1)))) out.push_back(j);
   });
   std::sort(out.begin(), out.end());
   return out;

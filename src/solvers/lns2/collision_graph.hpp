@@ -7,8 +7,8 @@
 // PathPool keeps every agent's current path plus a per-cell index of the
 // agents whose path (goal-hold included) sweeps the cell at some step. Two
 // paths can only collide if they share a swept cell (every rule of SPEC 4
-// needs one), so the index gives the candidates, and the exact per-step rule
-// decides.
+// needs one), so the index gives the candidates, and the model's
+// CollisionRule (model/step_footprint.hpp) decides step by step.
 #include <cstdint>
 #include <vector>
 
@@ -16,11 +16,6 @@
 #include "mawpf/model/state.hpp"
 
 namespace mawpf {
-
-// True when agent i's step fi -> ti and agent j's step fj -> tj (the same
-// time step) collide under the model's follower mode (SPEC 4).
-bool steps_collide(const MotionModel& model, const AgentState& fi, const AgentState& ti,
-                   const AgentState& fj, const AgentState& tj);
 
 // First step t (transition Q_t -> Q_t+1) at which the two paths collide, with
 // goal-holds; -1 when they never do. Empty paths never collide.

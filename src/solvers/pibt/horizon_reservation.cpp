@@ -5,36 +5,10 @@
 namespace mawpf {
 
 HorizonReservation::HorizonReservation(const MotionModel& model, int horizon)
-    : model_(&model),
-      horizon_(horizon),
-      cells_(model.grid().num_cells()),
-      allow_(model.params().follower == FollowerMode::kAllow) {
+    : model_(&model), horizon_(horizon), cells_(model.grid().num_cells()), rule_(model.params()) {
   if (horizon < 1) throw std::invalid_argument("horizon must be positive");
-  const std::size_t layers = static_cast<std::size_t>(allow_ ? 2 * horizon : horizon);
+  const std::size_t layers = static_cast<std::size_t>(rule_.needs_departures() ? 2 * horizon : horizon);
   layers_.assign(layers * cells_, -1);
-}
-
-bool HorizonReservation::step_collides_forbid(int t, const AgentState& from) const {
-  bool hit = false;
-  sweep(from, [&](int c) { hit = hit || layers_[occupied_at(t, c)] >= 0; });
-  return hit;
-}
-
-bool HorizonReservation::step_collides_allow(int t, const AgentState& from, const AgentState& to) const {
-  bool hit = false;
-  const bool moved = from.cell != to.cell;
-  entered(from, to, [&](int c) {
-    if (hit) return;
-    if (layers_[occupied_at(t, c)] >= 0) {
-      hit = true;  // both enter c
-      return;
-    }
-    if (!moved) return;
-    // Swap: the agent that starts at c enters our start cell.
-    const std::int32_t j = layers_[origin_at(t, c)];
-    hit = j >= 0 && layers_[occupied_at(t, from.cell)] == j;
-  });
-  return hit;
 }
 
 bool HorizonReservation::collides(const AgentState& start, std::span<const AgentState> path,
@@ -55,12 +29,9 @@ void HorizonReservation::reserve(int agent, const AgentState& start, std::span<c
   AgentState prev = start;
   for (int t = 0; t < n; ++t) {
     const AgentState& cur = path[t];
-    if (allow_) {
-      entered(prev, cur, [&](int c) { set(occupied_at(t, c), agent); });
-      set(origin_at(t, prev.cell), agent);
-    } else {
-      sweep(prev, [&](int c) { set(occupied_at(t, c), agent); });
-    }
+    rule_.for_each_claim(
+        model_->footprint(prev, cur), [&](int c) { set(claim_at(t, c), agent); },
+        [&](int c) { set(departure_at(t, c), agent); });
     prev = cur;
   }
 }

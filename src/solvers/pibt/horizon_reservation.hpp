@@ -1,21 +1,20 @@
 #pragma once
-// L-step reservation of swept cells for PIBT for MAWPF (SPEC section 4, both
-// follower modes). Dense arrays [L][cells] of agent ids (-1 = free) plus a
-// list of touched entries, so a check is a few array reads and undo/reset
-// costs only what was reserved (no full clears per generator call).
+// L-step reservation for PIBT for MAWPF: per step t, the cells that reserved
+// paths claim and depart from, as the model's CollisionRule says
+// (model/step_footprint.hpp). Dense arrays [L][cells] of agent ids (-1 =
+// free) plus a list of touched entries, so a check is a few array reads and
+// undo/reset costs only what was reserved (no full clears per generator call).
 //
 // A path is given as its start state plus the L states after it; step t
-// (t = 0..L-1) is the transition into path[t].
-//  - forbid: `occupied_[t][c]` = the agent sweeping c in step t.
-//  - allow:  `entered_[t][c]` = the agent entering c in step t (its own cell
-//    when it does not change cell), `origin_[t][c]` = the agent at c when
-//    step t begins; a swap is p_j in Entered_i and p_i in Entered_j.
+// (t = 0..L-1) is the transition into path[t]. Layer t holds the claims of
+// step t; when the rule needs departures, layer L+t holds those.
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/model/state.hpp"
+#include "mawpf/model/step_footprint.hpp"
 
 namespace mawpf {
 
@@ -30,7 +29,7 @@ class HorizonReservation {
   bool collides(const AgentState& start, std::span<const AgentState> path, int steps = -1) const;
   // True when the single step t (from -> to) collides with a reserved path.
   bool step_collides(int t, const AgentState& from, const AgentState& to) const {
-    return allow_ ? step_collides_allow(t, from, to) : step_collides_forbid(t, from);
+    return rule_.collides(model_->footprint(from, to), Layer{this, t});
   }
   // Reserves the path; the caller has checked that it does not collide.
   void reserve(int agent, const AgentState& start, std::span<const AgentState> path, int steps = -1);
@@ -45,50 +44,39 @@ class HorizonReservation {
   void for_each_cell(const AgentState& start, std::span<const AgentState> path, F&& f) const {
     AgentState prev = start;
     for (const AgentState& cur : path) {
-      sweep(prev, [&](int c) { f(c); });
+      model_->footprint(prev, cur).for_each_swept(f);
       prev = cur;
     }
   }
 
  private:
-  // Cells swept when leaving `from` (speed v moves v cells along its heading).
-  template <class F>
-  void sweep(const AgentState& from, F&& f) const {
-    f(from.cell);
-    if (from.speed == 0) return;
-    const int d = model_->delta(model_->params().direction(from.heading));
-    for (int k = 1, c = from.cell; k <= from.speed; ++k) f(c += d);
-  }
-  // Calls f(cell) for the cells entered in a step (allow mode, SPEC 4).
-  template <class F>
-  void entered(const AgentState& from, const AgentState& to, F&& f) const {
-    if (from.cell == to.cell) {
-      f(from.cell);
-      return;
+  // Step t of the reservation as CollisionRule's index. Reserved paths never
+  // collide with each other, so every cell has at most one claimer.
+  struct Layer {
+    const HorizonReservation* r;
+    int t;
+    bool claimed(int cell) const { return r->layers_[r->claim_at(t, cell)] >= 0; }
+    int departer(int cell) const {
+      const std::int32_t j = r->layers_[r->departure_at(t, cell)];
+      return j >= 0 ? j : CollisionRule::kNone;
     }
-    sweep(from, [&](int c) {
-      if (c != from.cell) f(c);
-    });
-  }
-  bool step_collides_forbid(int t, const AgentState& from) const;
-  bool step_collides_allow(int t, const AgentState& from, const AgentState& to) const;
+    bool claims(int agent, int cell) const { return r->layers_[r->claim_at(t, cell)] == agent; }
+  };
+
   void set(std::size_t at, int agent) {
     layers_[at] = agent;
     touched_.push_back(static_cast<std::uint32_t>(at));
   }
-  std::size_t occupied_at(int t, int cell) const {
-    return static_cast<std::size_t>(t) * cells_ + cell;
-  }
-  std::size_t origin_at(int t, int cell) const {
+  std::size_t claim_at(int t, int cell) const { return static_cast<std::size_t>(t) * cells_ + cell; }
+  std::size_t departure_at(int t, int cell) const {
     return static_cast<std::size_t>(horizon_ + t) * cells_ + cell;
   }
 
   const MotionModel* model_;
   int horizon_;
   int cells_;
-  bool allow_;
-  // Layer t (0..L-1): forbid swept / allow entered; allow only: layer L+t = origin.
-  std::vector<std::int32_t> layers_;
+  CollisionRule rule_;
+  std::vector<std::int32_t> layers_;  // L claim layers, then (if needed) L departure layers
   std::vector<std::uint32_t> touched_;
 };
 
