@@ -48,6 +48,19 @@ TEST_F(CliTest, SolveWritesAResultThatValidates) {
   EXPECT_EQ(r.keys.at("status"), "solved");
 }
 
+TEST_F(CliTest, ThreadsFlagAndSolverProgressOnTheErrorStream) {
+  for (const std::string threads : {"1", "3"}) {
+    const CliRun solve = mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "lns2", "--threads",
+                                    threads, "-v", "1", "-o", result});
+    ASSERT_EQ(solve.code, 0) << solve.err;
+    // The solver's progress line reaches the CLI's error stream, not stderr.
+    EXPECT_NE(solve.err.find("lns2: solved after "), std::string::npos) << solve.err;
+    EXPECT_EQ(load_result(result, load_map(map)).soc_lb, 22);  // as before soc_lb was typed (98799d9)
+  }
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--threads", "0", "-o", result}),
+                   {"--threads"});
+}
+
 TEST_F(CliTest, TamperedResultIsInvalid) {
   ASSERT_EQ(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "pp", "-o", result}).code, 0);
   std::string text = read_file_text(result);

@@ -38,7 +38,7 @@ SolveOptions lns_options(double limit_ms, std::uint64_t seed = 1,
   SolveOptions o;
   o.deadline = Deadline(limit_ms);
   o.seed = seed;
-  o.params.lns2.neighborhood = neighborhood;
+  o.params.lns2.neighborhood = parse_lns2_neighborhood(neighborhood).value();
   o.params.lns2.refine = refine;
   return o;
 }
@@ -255,8 +255,12 @@ TEST(Lns2Neighborhood, AdaptiveWeightsFollowTheLns2Update) {
   EXPECT_DOUBLE_EQ(s.weights()[1 - i], 1.0);
   s.update(0.0, 8);
   EXPECT_DOUBLE_EQ(s.weights()[i], 0.99 * (0.01 * 4.0 / 8 + 0.99));
-  EXPECT_EQ(parse_neighborhood("randomwalk"), NeighborhoodKind::kRandomWalk);
-  EXPECT_FALSE(parse_neighborhood("adaptive").has_value());
+  EXPECT_EQ(parse_lns2_neighborhood("randomwalk"), Lns2Neighborhood::kRandomWalk);
+  EXPECT_EQ(parse_lns2_neighborhood("adaptive"), Lns2Neighborhood::kAdaptive);
+  EXPECT_FALSE(parse_lns2_neighborhood("bogus").has_value());
+  EXPECT_EQ(to_string(Lns2Neighborhood::kRandomWalk), "randomwalk");
+  EXPECT_EQ(repair_kinds(Lns2Neighborhood::kAdaptive).size(), 3u);
+  EXPECT_EQ(refine_kinds(Lns2Neighborhood::kCollision).size(), 2u);
 }
 
 TEST(Lns2, SolvesSharedMapsInBothFollowerModes) {

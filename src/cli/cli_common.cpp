@@ -20,8 +20,12 @@ void write_text_file(const std::string& path, const std::string& text) {
 }
 
 ModelParams ModelFlags::to_params() const {
-  if (vmax < 1 || vmax > kMaxModelParam) throw UsageError("--vmax must be in [1, 16]");
-  if (trot < 1 || trot > kMaxModelParam) throw UsageError("--trot must be in [1, 16]");
+  if (vmax < 1 || vmax > ModelParams::kMaxVmax) {
+    throw UsageError("--vmax must be in [1, " + std::to_string(ModelParams::kMaxVmax) + "]");
+  }
+  if (trot < 1 || trot > ModelParams::kMaxTrot) {
+    throw UsageError("--trot must be in [1, " + std::to_string(ModelParams::kMaxTrot) + "]");
+  }
   ModelParams params;
   params.vmax = vmax;
   params.trot = trot;

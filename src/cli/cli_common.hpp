@@ -13,11 +13,10 @@ std::shared_ptr<const Grid> load_shared_map(const std::string& path);
 void write_text_file(const std::string& path, const std::string& text);
 // Model flags with range checks (UsageError).
 struct ModelFlags {
-  int vmax = 2;
-  int trot = 2;
-  std::string follower = "forbid";
+  int vmax = ModelParams{}.vmax;
+  int trot = ModelParams{}.trot;
+  std::string follower = to_string(ModelParams{}.follower);
   ModelParams to_params() const;
 };
-constexpr int kMaxModelParam = 16;
 
 }  // namespace mawpf::cli

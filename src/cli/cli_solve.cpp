@@ -19,7 +19,9 @@ namespace mawpf::cli {
 namespace {
 
 struct SolveFlags {
-  std::string map, scen, output = "result.txt", solver = "lacam", pibt_variant = "multistep";
+  std::string map, scen, output = "result.txt", solver = "lacam";
+  std::string pibt_variant = to_string(PibtParams{}.variant);
+  std::string neighborhood = to_string(Lns2Params{}.neighborhood);
   int agents = 0;
   double seconds = 10.0;
   std::uint64_t seed = 0;
@@ -55,7 +57,7 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        pibt_like);
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
        {"lacam"});
-  bind(app.add_option("--neighborhood", f.params.lns2.neighborhood,
+  bind(app.add_option("--neighborhood", f.neighborhood,
                       "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
            ->capture_default_str()
            ->check(CLI::IsMember({"adaptive", "collision", "randomwalk", "random"})),
@@ -130,7 +132,9 @@ int run_solve(const SolveFlags& f, Streams io) {
   options.params = f.params;
   options.params.pibt.prune = !f.no_prune;
   options.params.pibt.division_sort = !f.no_division_sort;
-  options.params.pibt.variant = f.pibt_variant == "classic" ? PibtVariant::kClassic : PibtVariant::kMultiStep;
+  // Both names were checked by CLI11 (IsMember) at parse time.
+  options.params.pibt.variant = parse_pibt_variant(f.pibt_variant).value();
+  options.params.lns2.neighborhood = parse_lns2_neighborhood(f.neighborhood).value();
   options.threads = f.threads;
   options.log = [&io](std::string_view line) { io.err << line << "\n"; };
   Result result = solve(f.solver, instance, options);

@@ -52,8 +52,6 @@ std::string format_result(const ResultFile& r, const Grid& grid,
 
 namespace {
 
-constexpr int kMaxParam = 16;  // Vmax and Trot limits (headings fit in a byte)
-
 class StateListParser {
  public:
   StateListParser(const std::string& text, const std::string& file, int line, const Grid& grid, int trot)
@@ -143,8 +141,8 @@ void read_header(ResultFile& r, const std::string& file, int last_line) {
   const auto ms = parse_double(required(r, "comp_time", file, last_line));
   if (!ms) throw InputError(file, r.key_lines.at("comp_time"), "'comp_time' is not a number");
   r.comp_time_ms = *ms;
-  r.params.vmax = static_cast<int>(required_int(r, "vmax", file, last_line, 1, kMaxParam));
-  r.params.trot = static_cast<int>(required_int(r, "trot", file, last_line, 1, kMaxParam));
+  r.params.vmax = static_cast<int>(required_int(r, "vmax", file, last_line, 1, ModelParams::kMaxVmax));
+  r.params.trot = static_cast<int>(required_int(r, "trot", file, last_line, 1, ModelParams::kMaxTrot));
   const std::string& follower = required(r, "follower", file, last_line);
   if (follower != "forbid" && follower != "allow") {
     throw InputError(file, r.key_lines.at("follower"), "'follower' must be forbid or allow");

@@ -4,6 +4,8 @@
 #include <queue>
 #include <vector>
 
+#include "search/flat_hash_map.hpp"
+
 namespace mawpf {
 namespace {
 
@@ -33,58 +35,6 @@ struct OpenOrder {
 struct Seen {
   std::int32_t g;
   bool closed;
-};
-
-// Insert-only open-addressing map from search keys to Seen. The search makes
-// one lookup per generated node, so std::unordered_map's node allocations
-// dominated the run time; linear probing over flat arrays avoids them.
-class SeenMap {
- public:
-  SeenMap() : keys_(kInitialCapacity, kEmpty), values_(kInitialCapacity) {}
-
-  // The entry for `key`, inserted with `value` if absent; second = inserted.
-  std::pair<Seen*, bool> try_emplace(std::uint64_t key, Seen value) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
-    std::size_t i = slot(key);
-    while (keys_[i] != kEmpty) {
-      if (keys_[i] == key) return {&values_[i], false};
-      i = (i + 1) & (keys_.size() - 1);
-    }
-    keys_[i] = key;
-    values_[i] = value;
-    ++size_;
-    return {&values_[i], true};
-  }
-  Seen& at(std::uint64_t key) {
-    std::size_t i = slot(key);
-    while (keys_[i] != key) i = (i + 1) & (keys_.size() - 1);
-    return values_[i];
-  }
-
- private:
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // never a search key
-  static constexpr std::size_t kInitialCapacity = 1024;       // a power of two
-
-  std::size_t slot(std::uint64_t key) const {
-    key ^= key >> 33;
-    key *= 0xc4ceb9fe1a85ec53ULL;
-    key ^= key >> 33;
-    return static_cast<std::size_t>(key) & (keys_.size() - 1);
-  }
-  void grow() {
-    std::vector<std::uint64_t> old_keys(keys_.size() * 2, kEmpty);
-    std::vector<Seen> old_values(values_.size() * 2);
-    old_keys.swap(keys_);
-    old_values.swap(values_);
-    size_ = 0;
-    for (std::size_t i = 0; i < old_keys.size(); ++i) {
-      if (old_keys[i] != kEmpty) try_emplace(old_keys[i], old_values[i]);
-    }
-  }
-
-  std::vector<std::uint64_t> keys_;
-  std::vector<Seen> values_;
-  std::size_t size_ = 0;
 };
 
 class Search {
@@ -125,7 +75,7 @@ class Search {
   const int t_static_;
   std::vector<Node> nodes_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
-  SeenMap seen_;
+  FlatHashMap<Seen> seen_;
   AStarResult result_;
 };
 

@@ -32,7 +32,7 @@ Scenario load_scenario(const std::string& path);
 // Builds an instance from the first `num_agents` entries and checks it: map
 // size matches, cells inside and passable, starts distinct, goals distinct,
 // headings representable with Trot, each goal reachable. Plain 9-field lines
-// get headings from `heading_seed` (see docs/formats.md). Throws InputError.
+// get headings from `heading_seed` (docs/decisions.md, "Files"). Throws InputError.
 Instance build_instance(std::shared_ptr<const Grid> grid, const Scenario& scenario, int num_agents,
                         ModelParams params, std::uint64_t heading_seed);
 

@@ -8,11 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "mawpf/util/hash.hpp"
+
 namespace mawpf {
 
 enum class FollowerMode : std::uint8_t { kForbid, kAllow };
 
 struct ModelParams {
+  // The largest Vmax and Trot this build accepts (CLI, result files): states
+  // keep heading (< 4*Trot) and speed in one byte each, and a step's cells
+  // fit the small fixed loops of the footprint and the primitive tables.
+  static constexpr int kMaxVmax = 16;
+  static constexpr int kMaxTrot = 16;
+
   int vmax = 2;
   int trot = 2;
   FollowerMode follower = FollowerMode::kForbid;
@@ -34,23 +42,23 @@ struct AgentState {
 using Config = std::vector<AgentState>;
 using Path = std::vector<AgentState>;
 
+// The state as one word: cell, heading and speed in disjoint bits.
+inline std::uint64_t state_word(const AgentState& s) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(s.cell)) << 16) |
+         (static_cast<std::uint64_t>(s.heading) << 8) | s.speed;
+}
+
 struct AgentStateHash {
   std::size_t operator()(const AgentState& s) const noexcept {
-    std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(s.cell)) << 16) |
-                        (static_cast<std::uint64_t>(s.heading) << 8) | s.speed;
-    key ^= key >> 33;
-    key *= 0xff51afd7ed558ccdULL;
-    key ^= key >> 33;
-    return static_cast<std::size_t>(key);
+    return static_cast<std::size_t>(mix64(state_word(s)));
   }
 };
 
 struct ConfigHash {
   std::size_t operator()(const Config& config) const noexcept {
-    std::size_t seed = config.size();
-    AgentStateHash state_hash;
-    for (const auto& s : config) seed ^= state_hash(s) + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2);
-    return seed;
+    WordHasher h;
+    for (const auto& s : config) h.add(state_word(s));
+    return static_cast<std::size_t>(h.value());
   }
 };
 

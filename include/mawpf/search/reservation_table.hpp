@@ -23,6 +23,7 @@
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/model/state.hpp"
 #include "mawpf/model/step_footprint.hpp"
+#include "mawpf/util/hash.hpp"
 
 namespace mawpf {
 
@@ -87,12 +88,7 @@ class ReservationTable {
     int from = kNever;
   };
   struct KeyHash {
-    std::size_t operator()(std::uint64_t key) const noexcept {
-      key ^= key >> 33;
-      key *= 0xff51afd7ed558ccdULL;
-      key ^= key >> 33;
-      return static_cast<std::size_t>(key);
-    }
+    std::size_t operator()(std::uint64_t key) const noexcept { return static_cast<std::size_t>(mix64(key)); }
   };
   static std::uint64_t key(int t, int cell) {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(t)) << 32) |

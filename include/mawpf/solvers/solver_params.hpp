@@ -2,7 +2,9 @@
 // Per-solver parameters. Each default is written here once; the CLI binds its
 // flags to these fields and prints these values as its defaults.
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace mawpf {
 
@@ -14,6 +16,16 @@ struct PpParams {
 };
 
 enum class PibtVariant : std::uint8_t { kMultiStep, kClassic };
+// "multistep" | "classic", the CLI's names.
+std::string to_string(PibtVariant variant);
+std::optional<PibtVariant> parse_pibt_variant(std::string_view name);
+
+// Destroy heuristic of LNS2's repair phase: the adaptive choice among the
+// three (LNS2's weights), or one of them alone.
+enum class Lns2Neighborhood : std::uint8_t { kAdaptive, kCollision, kRandomWalk, kRandom };
+// "adaptive" | "collision" | "randomwalk" | "random", the CLI's names.
+std::string to_string(Lns2Neighborhood neighborhood);
+std::optional<Lns2Neighborhood> parse_lns2_neighborhood(std::string_view name);
 
 struct PibtParams {
   int horizon = 6;          // L: steps of each candidate horizon path
@@ -21,15 +33,27 @@ struct PibtParams {
   bool division_sort = true;
   int sort_k = 16;          // K of division sort
   PibtVariant variant = PibtVariant::kMultiStep;
+  // Nested PIBT calls allowed below one top-level call of a generation; past
+  // it, further inheritance in that subtree fails at once. Bounds the cost of
+  // the backtracking search with undo (exponential in the worst case) and
+  // rarely binds: on random-64-64-20 with 200 agents 87% of all calls come
+  // from subtrees of at most 1000 calls. Not a CLI flag.
+  long long subtree_budget = 1000;
+  // A rolling-horizon PIBT run gives up (failed) after this many committed
+  // steps. Not a CLI flag.
+  long long max_steps = 100000;
 };
 
 struct LacamParams {
   bool macro = false;  // commit all L configurations per expansion instead of one
+  // Work (PIBT calls, deterministic unlike time) without a new node of
+  // smaller h before the first restart; it doubles after each restart.
+  // About a second of generator work on a laptop core. Not a CLI flag.
+  long long initial_patience = 300000;
 };
 
 struct Lns2Params {
-  // Destroy heuristic of the repair phase: adaptive | collision | randomwalk | random.
-  std::string neighborhood = "adaptive";
+  Lns2Neighborhood neighborhood = Lns2Neighborhood::kAdaptive;
   int neighbor_size = 8;  // N: agents replanned per iteration
   // After the first collision-free plan, keep improving SoC until the deadline.
   bool refine = false;

@@ -6,6 +6,7 @@
 #include <random>
 #include <unordered_set>
 
+#include "mawpf/util/hash.hpp"
 #include "mawpf/util/shuffle.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
 #include "solvers/solver_setup.hpp"
@@ -20,10 +21,6 @@ struct LowNode {
   std::int32_t parent;
   std::uint32_t state;
 };
-
-// Work (PIBT calls, deterministic unlike time) without progress before the
-// first restart; about a second of generator work on a laptop core.
-constexpr long long kInitialPatience = 300000;
 
 struct HighNode {
   std::int32_t parent = -1;
@@ -99,7 +96,7 @@ class Search {
   // node of smaller h (sum of distances to goal), the root is pushed on top
   // of the stack again (the explored table and all nodes are kept, so the
   // search stays complete); the patience doubles after each restart.
-  long long patience_ = kInitialPatience;
+  long long patience_;  // LacamParams::initial_patience at first
   long long since_best_ = 0;
   long long calls_seen_ = 0;
   long long best_h_ = std::numeric_limits<long long>::max();
@@ -116,16 +113,14 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       dist_(setup_.tables()),
       generator_(instance, dist_, options.params.pibt, options.seed),
       rng_(options.seed ^ 0x6c6163616d4d4157ULL),
-      explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}) {}
+      explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}),
+      patience_(options.params.lacam.initial_patience) {}
 
 std::size_t Search::hash_config(std::int32_t id) const {
   const std::uint32_t* p = packed(id);
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (int i = 0; i < n_; ++i) h = (h ^ p[i]) * 0x100000001b3ULL;
-  h ^= h >> 33;
-  h *= 0xff51afd7ed558ccdULL;
-  h ^= h >> 33;
-  return static_cast<std::size_t>(h);
+  WordHasher h;
+  for (int i = 0; i < n_; ++i) h.add(p[i]);
+  return static_cast<std::size_t>(h.value());
 }
 
 bool Search::same_config(std::int32_t a, std::int32_t b) const {

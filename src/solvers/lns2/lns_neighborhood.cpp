@@ -55,25 +55,20 @@ std::string to_string(NeighborhoodKind kind) {
   return "random";
 }
 
-std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name) {
-  if (name == "collision") return NeighborhoodKind::kCollision;
-  if (name == "randomwalk") return NeighborhoodKind::kRandomWalk;
-  if (name == "random") return NeighborhoodKind::kRandom;
-  return std::nullopt;
-}
-
-std::vector<NeighborhoodKind> repair_kinds(const std::string& name) {
-  if (name == "adaptive") {
-    return {NeighborhoodKind::kCollision, NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
+std::vector<NeighborhoodKind> repair_kinds(Lns2Neighborhood choice) {
+  switch (choice) {
+    case Lns2Neighborhood::kAdaptive:
+      return {NeighborhoodKind::kCollision, NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
+    case Lns2Neighborhood::kCollision: return {NeighborhoodKind::kCollision};
+    case Lns2Neighborhood::kRandomWalk: return {NeighborhoodKind::kRandomWalk};
+    case Lns2Neighborhood::kRandom: return {NeighborhoodKind::kRandom};
   }
-  const auto kind = parse_neighborhood(name);
-  if (!kind) throw std::invalid_argument("lns2: unknown neighborhood '" + name + "'");
-  return {*kind};
+  return {NeighborhoodKind::kCollision, NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
 }
 
-std::vector<NeighborhoodKind> refine_kinds(const std::string& name) {
-  const auto kind = parse_neighborhood(name);
-  if (kind && *kind != NeighborhoodKind::kCollision) return {*kind};
+std::vector<NeighborhoodKind> refine_kinds(Lns2Neighborhood choice) {
+  if (choice == Lns2Neighborhood::kRandomWalk) return {NeighborhoodKind::kRandomWalk};
+  if (choice == Lns2Neighborhood::kRandom) return {NeighborhoodKind::kRandom};
   return {NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
 }
 

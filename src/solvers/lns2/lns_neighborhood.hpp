@@ -11,23 +11,21 @@
 #include <string>
 #include <vector>
 
-#include "solvers/lns2/collision_graph.hpp"
 #include "mawpf/model/motion_model.hpp"
+#include "mawpf/solvers/solver_params.hpp"
+#include "solvers/lns2/collision_graph.hpp"
 
 namespace mawpf {
 
 enum class NeighborhoodKind : std::uint8_t { kCollision, kRandomWalk, kRandom };
 std::string to_string(NeighborhoodKind kind);
-// "collision" | "randomwalk" | "random"; nothing for anything else ("adaptive" included).
-std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name);
 
-// The heuristics that `--neighborhood name` selects: all three for
-// "adaptive" in the repair phase, else the named one. Throws
-// std::invalid_argument for an unknown name.
-std::vector<NeighborhoodKind> repair_kinds(const std::string& name);
-// Refinement has no collisions to follow: "adaptive" and "collision" become
+// The heuristics that Lns2Params::neighborhood selects: all three for
+// kAdaptive in the repair phase, else the named one.
+std::vector<NeighborhoodKind> repair_kinds(Lns2Neighborhood choice);
+// Refinement has no collisions to follow: kAdaptive and kCollision become
 // the adaptive choice between random walk and random.
-std::vector<NeighborhoodKind> refine_kinds(const std::string& name);
+std::vector<NeighborhoodKind> refine_kinds(Lns2Neighborhood choice);
 
 // May a random walk of `agent` step into `next`, reaching it at time `t_next`?
 using WalkFilter = std::function<bool(int agent, const AgentState& next, int t_next)>;

@@ -4,6 +4,8 @@
 #include <utility>
 #include <vector>
 
+#include "search/flat_hash_map.hpp"
+
 namespace mawpf {
 namespace {
 
@@ -67,58 +69,6 @@ bool better(std::int32_t c1, std::int32_t g1, std::int32_t c2, std::int32_t g2) 
   return c1 < c2 || (c1 == c2 && g1 < g2);
 }
 
-// Insert-only open addressing (linear probing) from search keys to Seen, key
-// and value in one slot: one cache line per probe on big searches.
-class SeenTable {
- public:
-  SeenTable() : slots_(kInitial) {}
-
-  std::pair<Seen*, bool> try_emplace(std::uint64_t key, Seen value) {
-    if (2 * (size_ + 1) > slots_.size()) grow();
-    std::size_t i = home(key);
-    while (slots_[i].key != kEmpty) {
-      if (slots_[i].key == key) return {&slots_[i].value, false};
-      i = (i + 1) & (slots_.size() - 1);
-    }
-    slots_[i] = Slot{key, value};
-    ++size_;
-    return {&slots_[i].value, true};
-  }
-  // True when `more` insertions may trigger a rehash (costly on big searches).
-  bool grows_within(std::size_t more) const { return 2 * (size_ + more) > slots_.size(); }
-  Seen& at(std::uint64_t key) {
-    std::size_t i = home(key);
-    while (slots_[i].key != key) i = (i + 1) & (slots_.size() - 1);
-    return slots_[i].value;
-  }
-
- private:
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-  static constexpr std::size_t kInitial = 1024;  // a power of two
-  struct Slot {
-    std::uint64_t key = kEmpty;
-    Seen value{};
-  };
-
-  std::size_t home(std::uint64_t key) const {
-    key ^= key >> 31;
-    key *= 0x9e3779b97f4a7c15ULL;
-    key ^= key >> 29;
-    return static_cast<std::size_t>(key) & (slots_.size() - 1);
-  }
-  void grow() {
-    std::vector<Slot> old(slots_.size() * 2);
-    old.swap(slots_);
-    size_ = 0;
-    for (const Slot& s : old) {
-      if (s.key != kEmpty) try_emplace(s.key, s.value);
-    }
-  }
-
-  std::vector<Slot> slots_;
-  std::size_t size_ = 0;
-};
-
 class SoftSearch {
  public:
   SoftSearch(const MotionModel& model, DistanceTable& to_goal, const ReservationTable& table,
@@ -166,7 +116,7 @@ class SoftSearch {
   std::vector<int> crossings_;
   std::vector<Node> nodes_;
   BucketQueue open_;
-  SeenTable seen_;
+  FlatHashMap<Seen> seen_;
   SoftAStarResult result_;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "mawpf/util/hash.hpp"
 #include "solvers/solver_setup.hpp"
 
 namespace mawpf::pibt {
@@ -16,21 +17,6 @@ constexpr int kMovesBits = 6;
 constexpr std::uint64_t kIndexMask = (std::uint64_t{1} << kIndexBits) - 1;
 constexpr std::uint64_t kTieMask = (std::uint64_t{1} << kTieBits) - 1;
 constexpr std::uint64_t kNoKey = ~std::uint64_t{0};
-// Nested PIBT calls allowed below one top-level call of a generation; past
-// it, further inheritance in that subtree fails at once. Bounds the cost of
-// the backtracking search with undo (exponential in the worst case) and
-// rarely binds: on random-64-64-20 with 200 agents 87% of all calls come
-// from subtrees of at most 1000 calls.
-constexpr long long kSubtreeBudget = 1000;
-// A rolling-horizon run gives up after this many committed steps.
-constexpr long long kMaxSteps = 100000;
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 int effective_horizon(const PibtParams& params) {
   return params.variant == PibtVariant::kClassic ? 1 : params.horizon;
@@ -116,7 +102,7 @@ bool Generator::generate(const Config& from, std::span<const int> order,
   bool ok = true;
   for (const int i : order) {
     if (planned_[i]) continue;
-    subtree_budget_ = kSubtreeBudget;
+    subtree_budget_ = params_.subtree_budget;
     if (!plan(i)) {
       ok = false;
       break;
@@ -150,7 +136,7 @@ std::uint64_t Generator::make_key(DistanceTable& table, const CandidateSet& cand
                                   std::uint64_t salt) {
   const std::uint64_t d = table.get_index(cands.last_index[k]);
   if (d == DistanceTable::kUnreachable) return kNoKey;
-  const std::uint64_t tie = mix(salt ^ k) & kTieMask;
+  const std::uint64_t tie = mix64(salt ^ k) & kTieMask;
   return (d << (kMovesBits + kTieBits + kIndexBits)) |
          (static_cast<std::uint64_t>(cands.moves[k]) << (kTieBits + kIndexBits)) | (tie << kIndexBits) | k;
 }
@@ -245,7 +231,7 @@ bool Generator::plan_division_sort(int i, const CandidateSet& cands, std::size_t
     std::size_t end = pos + 1;
     while (end < r.sorted && group_of(r.keys[end]) == group) ++end;
     for (std::size_t q = pos; q + 1 < end; ++q) {
-      std::swap(r.keys[q], r.keys[q + mix(salt + q) % (end - q)]);
+      std::swap(r.keys[q], r.keys[q + mix64(salt + q) % (end - q)]);
     }
     for (std::size_t q = pos; q < end; ++q) {
       if (try_candidate(i, cands, r.keys[q], memo)) return true;
@@ -337,7 +323,7 @@ Result solve(const Instance& instance, const SolveOptions& options) {
       status = SolveStatus::kTimeout;
       break;
     }
-    if (static_cast<long long>(plan.size()) > kMaxSteps) {
+    if (static_cast<long long>(plan.size()) > options.params.pibt.max_steps) {
       status = SolveStatus::kFailed;
       break;
     }

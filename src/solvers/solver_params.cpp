@@ -1,0 +1,33 @@
+#include "mawpf/solvers/solver_params.hpp"
+
+namespace mawpf {
+
+std::string to_string(PibtVariant variant) {
+  return variant == PibtVariant::kClassic ? "classic" : "multistep";
+}
+
+std::optional<PibtVariant> parse_pibt_variant(std::string_view name) {
+  if (name == "multistep") return PibtVariant::kMultiStep;
+  if (name == "classic") return PibtVariant::kClassic;
+  return std::nullopt;
+}
+
+std::string to_string(Lns2Neighborhood neighborhood) {
+  switch (neighborhood) {
+    case Lns2Neighborhood::kAdaptive: return "adaptive";
+    case Lns2Neighborhood::kCollision: return "collision";
+    case Lns2Neighborhood::kRandomWalk: return "randomwalk";
+    case Lns2Neighborhood::kRandom: return "random";
+  }
+  return "adaptive";
+}
+
+std::optional<Lns2Neighborhood> parse_lns2_neighborhood(std::string_view name) {
+  for (const Lns2Neighborhood n : {Lns2Neighborhood::kAdaptive, Lns2Neighborhood::kCollision,
+                                   Lns2Neighborhood::kRandomWalk, Lns2Neighborhood::kRandom}) {
+    if (name == to_string(n)) return n;
+  }
+  return std::nullopt;
+}
+
+}  // namespace mawpf
