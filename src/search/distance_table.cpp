@@ -74,11 +74,15 @@ long long DistanceTables::lower_bound() {
 }
 
 void DistanceTables::warm_up(int threads, const Deadline& deadline) {
-  for (int i = 0; i < instance_->num_agents(); ++i) agent(i);
   std::atomic<int> next{0};
+  // Each table is created by the thread that fills it (one slot of tables_
+  // per agent, never resized: no two threads touch the same element), so
+  // the allocation is spread over the threads and behind the deadline check
+  // (allocating all tables first cost ~0.3 s for 300 agents on
+  // warehouse-10-20-10-2-1 before the first check).
   auto work = [&] {
     for (int i = next++; i < instance_->num_agents() && !deadline.expired(); i = next++) {
-      tables_[i]->get(instance_->starts[i]);
+      agent(i).get(instance_->starts[i]);
     }
   };
   std::vector<std::jthread> pool;
