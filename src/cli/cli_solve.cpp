@@ -19,6 +19,7 @@ namespace {
 
 struct SolveFlags {
   std::string map, scen, output = "result.txt", solver = "lacam", pibt_variant = "multistep";
+  std::string anytime_mode = "both";
   int agents = 0;
   double seconds = 10.0;
   std::uint64_t seed = 0;
@@ -53,6 +54,24 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        pibt_like);
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
        {"lacam"});
+  bind(app.add_flag("--anytime", f.params.lacam.anytime,
+                    "lacam: after the first solution, improve sum-of-costs until the time limit"),
+       {"lacam"});
+  bind(app.add_option("--anytime-mode", f.anytime_mode,
+                      "lacam --anytime: star (LaCAM*), refine (LNS on the plan) or both")
+           ->capture_default_str()
+           ->check(CLI::IsMember({"star", "refine", "both"})),
+       {"lacam"});
+  bind(app.add_option("--anytime-iterations", f.params.lacam.anytime_iterations,
+                      "lacam --anytime: stop after this many rounds (0: at the time limit)")
+           ->capture_default_str()
+           ->check(CLI::Range(0, 1 << 30)),
+       {"lacam"});
+  bind(app.add_option("--refine-neighbor-size", f.params.lacam.refine_neighbor_size,
+                      "lacam --anytime: agents replanned per refinement iteration")
+           ->capture_default_str()
+           ->check(CLI::Range(1, 1 << 20)),
+       {"lacam"});
   bind(app.add_option("--neighborhood", f.params.lns2.neighborhood,
                       "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
            ->capture_default_str()
@@ -80,6 +99,13 @@ void check_solver_flags(const SolveFlags& f) {
     }
   }
   if (f.agents < 1) throw UsageError("-N must be at least 1");
+  for (const auto& [opt, solvers] : f.solver_flags) {
+    const std::string name = opt->get_name();
+    if (opt->count() > 0 && name.rfind("--anytime-", 0) == 0 && !f.params.lacam.anytime)
+      throw UsageError(name + " needs --anytime");
+    if (opt->count() > 0 && name == "--refine-neighbor-size" && !f.params.lacam.anytime)
+      throw UsageError(name + " needs --anytime");
+  }
   if (!(f.seconds > 0)) throw UsageError("-t must be positive");
 }
 
@@ -125,6 +151,9 @@ int run_solve(const SolveFlags& f, Streams io) {
   options.params.pibt.prune = !f.no_prune;
   options.params.pibt.division_sort = !f.no_division_sort;
   options.params.pibt.variant = f.pibt_variant == "classic" ? PibtVariant::kClassic : PibtVariant::kMultiStep;
+  options.params.lacam.anytime_mode = f.anytime_mode == "star"     ? AnytimeMode::kStar
+                                      : f.anytime_mode == "refine" ? AnytimeMode::kRefine
+                                                                   : AnytimeMode::kBoth;
   Result result = solve(f.solver, instance, options);
   const double comp_time_ms = options.deadline.elapsed_ms();
 

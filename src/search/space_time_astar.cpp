@@ -1,6 +1,7 @@
 #include "mawpf/search/space_time_astar.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <queue>
 #include <vector>
 
@@ -90,7 +91,7 @@ class SeenMap {
 class Search {
  public:
   Search(const MotionModel& model, DistanceTable& to_goal, const ReservationTable& table, int agent,
-         const Deadline& deadline)
+         const Deadline& deadline, int max_cost)
       : model_(model),
         to_goal_(to_goal),
         table_(table),
@@ -98,7 +99,8 @@ class Search {
         deadline_(deadline),
         goal_(to_goal.goal()),
         hold_time_(table.earliest_hold_time(agent, goal_.cell)),
-        t_static_(table.max_time() + 1) {}
+        t_static_(table.max_time() + 1),
+        max_cost_(max_cost < 0 ? std::numeric_limits<int>::max() : max_cost) {}
 
   AStarResult run(const AgentState& start);
 
@@ -123,6 +125,7 @@ class Search {
   const AgentState goal_;
   const int hold_time_;
   const int t_static_;
+  const int max_cost_;
   std::vector<Node> nodes_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
   SeenMap seen_;
@@ -166,6 +169,7 @@ AStarResult Search::run(const AgentState& start) {
   push(start, 0, -1, h0);
   while (!open_.empty()) {
     const OpenEntry top = open_.top();
+    if (top.f > max_cost_) break;  // f is a lower bound on the cost of every path left
     open_.pop();
     const Node& node = nodes_[top.node];
     Seen& seen = seen_.at(key(node.state, node.t));
@@ -190,9 +194,9 @@ AStarResult Search::run(const AgentState& start) {
 
 AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
                              const ReservationTable& table, int agent, const AgentState& start,
-                             const Deadline& deadline) {
+                             const Deadline& deadline, int max_cost) {
   if (deadline.expired()) return AStarResult{AStarStatus::kTimeout, {}, 0, 0};
-  return Search(model, to_goal, table, agent, deadline).run(start);
+  return Search(model, to_goal, table, agent, deadline, max_cost).run(start);
 }
 
 }  // namespace mawpf

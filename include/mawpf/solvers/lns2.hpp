@@ -16,7 +16,8 @@
 // Result::stats: lns_iterations, initial_collisions (colliding pairs after the
 // soft PP), final_collisions, collisions_over_time ("ms:pairs;..." at the
 // start of the repair and at every improvement), and, once solved,
-// first_solution_ms / first_solution_soc; with refine also refine_iterations.
+// first_solution_ms / first_solution_soc; with refine also refine_iterations and
+// soc_over_time ("ms:soc;..." at the first solution and at every improvement).
 #include "mawpf/solvers/solver.hpp"
 
 namespace mawpf::lns2 {

@@ -23,8 +23,21 @@ struct PibtParams {
   PibtVariant variant = PibtVariant::kMultiStep;
 };
 
+// What --anytime does after LaCAM's first solution (src/solvers/lacam/anytime.hpp).
+enum class AnytimeMode : std::uint8_t { kStar, kRefine, kBoth };
+
 struct LacamParams {
   bool macro = false;  // commit all L configurations per expansion instead of one
+  // After the first solution, improve SoC until the deadline (or anytime_iterations).
+  bool anytime = false;
+  AnytimeMode anytime_mode = AnytimeMode::kBoth;
+  // Anytime rounds (one refinement iteration and/or star_quantum LaCAM*
+  // iterations each); 0: until the deadline. Makes anytime runs reproducible.
+  int anytime_iterations = 0;
+  int star_quantum = 16;          // LaCAM* high-level iterations per anytime round
+  int refine_neighbor_size = 8;   // agents replanned per refinement iteration
+  double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
+  double refine_decay = 0.01;
 };
 
 struct Lns2Params {

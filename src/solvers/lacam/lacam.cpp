@@ -9,6 +9,8 @@
 #include <unordered_set>
 
 #include "mawpf/search/distance_table.hpp"
+#include "solvers/lacam/anytime.hpp"
+#include "solvers/lacam/lacam_star.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
 
 namespace mawpf::lacam {
@@ -62,6 +64,11 @@ class Search {
   void unpack(const std::uint32_t* p, Config& q) const;
 
   std::int32_t add_node(const std::vector<Config>& edge, std::int32_t parent);
+  void star_record(const std::vector<Config>& edge, std::int32_t parent, std::int32_t to,
+                   bool known);
+  void step(std::int32_t id);
+  Result solved(std::int32_t goal);
+  std::vector<Config> star_search(long long budget, long long best_soc);
   void watch_progress(std::int32_t created);
   bool is_goal(std::int32_t id) const;
   void load_top(std::int32_t id);
@@ -92,6 +99,7 @@ class Search {
   Config top_config_;
   std::vector<int> top_order_;
   std::vector<pibt::Constraint> constraints_;
+  std::vector<Config> edge_scratch_;
   Config fixed_config_;
   long long checks_ = 0, check_failures_ = 0;
   long long soc_lb_ = -1;  // sum of c*_i once known
@@ -105,6 +113,14 @@ class Search {
   long long calls_seen_ = 0;
   long long best_h_ = std::numeric_limits<long long>::max();
   long long restarts_ = 0;
+
+  // --anytime with LaCAM*: g-values and known edges from the start (the
+  // search itself is unchanged until the first solution), rewiring after it.
+  bool star_on_ = false;
+  bool after_first_ = false;
+  StarGraph star_;
+  std::int32_t goal_id_ = -1;
+  std::int64_t reported_g_ = 0;  // g of the goal when last handed out
 };
 
 Search::Search(const Instance& instance, const SolveOptions& options)
@@ -116,7 +132,9 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       dist_(instance),
       generator_(instance, dist_, options.params.pibt, options.seed),
       rng_(options.seed ^ 0x6c6163616d4d4157ULL),
-      explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}) {}
+      explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}),
+      star_on_(options.params.lacam.anytime &&
+               options.params.lacam.anytime_mode != AnytimeMode::kRefine) {}
 
 std::size_t Search::hash_config(std::int32_t id) const {
   const std::uint32_t* p = packed(id);
@@ -146,11 +164,14 @@ void Search::unpack(const std::uint32_t* p, Config& q) const {
 std::int32_t Search::add_node(const std::vector<Config>& edge, std::int32_t parent) {
   const auto id = static_cast<std::int32_t>(nodes_.size());
   pack(edge.back(), configs_);
-  if (explored_.count(id) != 0) {
+  if (const auto known = explored_.find(id); known != explored_.end()) {
+    const std::int32_t known_id = *known;
     configs_.resize(static_cast<std::size_t>(id) * n_);
+    if (star_on_) star_record(edge, parent, known_id, true);
     return -1;
   }
   explored_.insert(id);
+  if (star_on_) star_record(edge, parent, id, false);
   HighNode node;
   node.parent = parent;
   node.edge_begin = static_cast<std::uint32_t>(edges_.size() / std::max(n_, 1));
@@ -167,6 +188,24 @@ std::int32_t Search::add_node(const std::vector<Config>& edge, std::int32_t pare
   nodes_.push_back(std::move(node));
   open_.push_back(id);
   return id;
+}
+
+// LaCAM* (lacam_star.hpp): the edge parent -> `to` (add_node runs right after
+// load_top(parent), so top_config_ is its source). A known node reached again
+// goes back on the stack once the first solution is found, as in LaCAM*.
+void Search::star_record(const std::vector<Config>& edge, std::int32_t parent, std::int32_t to,
+                         bool known) {
+  const StarGraph::Edge e{parent, to, parent < 0 ? 0 : edge_loss(top_config_, edge, instance_->goals),
+                          static_cast<std::uint32_t>(edges_.size() / std::max(n_, 1)),
+                          static_cast<std::uint32_t>(edge.size() - 1)};
+  if (!known) {
+    std::int64_t h = 0;
+    for (int i = 0; i < n_; ++i) h += dist_.agent(i).get(edge.back()[i]);
+    return star_.add_node(e, h);
+  }
+  for (std::size_t t = 0; t + 1 < edge.size(); ++t) pack(edge[t], edges_);
+  star_.link(e);
+  if (after_first_ && !nodes_[to].exhausted()) open_.push_back(to);
 }
 
 void Search::watch_progress(std::int32_t created) {
@@ -257,14 +296,18 @@ bool Search::successor(int depth, std::vector<Config>& edge) {
 std::vector<Config> Search::backtrack(std::int32_t id) const {
   std::vector<Config> plan;
   Config q;
-  for (std::int32_t k = id; k >= 0; k = nodes_[k].parent) {
+  for (std::int32_t k = id; k >= 0;) {
     unpack(packed(k), q);
     plan.push_back(q);
+    // After the first solution LaCAM* may have rewired the node to a cheaper parent.
     const HighNode& node = nodes_[k];
-    for (std::uint32_t t = node.edge_count; t-- > 0;) {
-      unpack(edges_.data() + static_cast<std::size_t>(node.edge_begin + t) * n_, q);
+    const StarGraph::Edge tree{node.parent, k, 0, node.edge_begin, node.edge_count};
+    const StarGraph::Edge& link = after_first_ ? star_.parent(k) : tree;
+    for (std::uint32_t t = link.edge_count; t-- > 0;) {
+      unpack(edges_.data() + static_cast<std::size_t>(link.edge_begin + t) * n_, q);
       plan.push_back(q);
     }
+    k = link.from;
   }
   std::reverse(plan.begin(), plan.end());
   return plan;
@@ -297,27 +340,69 @@ Result Search::run() {
   }
   soc_lb_ = lb;
   add_node({instance_->starts}, -1);
-  std::vector<Config> edge;
   while (!open_.empty()) {
     if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
     const std::int32_t id = open_.back();
-    if (is_goal(id)) return finish(SolveStatus::kSolved, backtrack(id));
-    HighNode& node = nodes_[id];
-    if (node.exhausted()) {
-      open_.pop_back();  // a duplicate entry (restart) pops at once
-      std::deque<LowNode>().swap(node.tree);
-      node.tree_head = 0;
-      node.priorities = {};
-      continue;
-    }
-    const std::size_t low = node.tree_head++;
-    load_top(id);
-    const int depth = collect_constraints(id, low);
-    expand_low(id, low, depth);
-    const bool created = successor(depth, edge) && add_node(edge, id) >= 0;
-    watch_progress(created ? static_cast<std::int32_t>(nodes_.size()) - 1 : -1);
+    if (is_goal(id)) return solved(id);
+    step(id);
   }
   return finish(SolveStatus::kUnsolvable, {});
+}
+
+// One high-level iteration on node `id` (the top of the stack).
+void Search::step(std::int32_t id) {
+  HighNode& node = nodes_[id];
+  if (node.exhausted()) {
+    open_.pop_back();  // a duplicate entry (restart) pops at once
+    std::deque<LowNode>().swap(node.tree);
+    node.tree_head = 0;
+    node.priorities = {};
+    return;
+  }
+  const std::size_t low = node.tree_head++;
+  load_top(id);
+  const int depth = collect_constraints(id, low);
+  expand_low(id, low, depth);
+  std::vector<Config>& edge = edge_scratch_;
+  const bool created = successor(depth, edge) && add_node(edge, id) >= 0;
+  watch_progress(created ? static_cast<std::int32_t>(nodes_.size()) - 1 : -1);
+}
+
+// The first solution; with --anytime, improved until the deadline (anytime.hpp).
+Result Search::solved(std::int32_t goal) {
+  std::vector<Config> plan = backtrack(goal);
+  if (!options_->params.lacam.anytime) return finish(SolveStatus::kSolved, std::move(plan));
+  const double first_ms = options_->deadline.elapsed_ms();
+  goal_id_ = goal;
+  reported_g_ = star_on_ ? star_.g(goal) : 0;
+  star_.settle();  // the edges to known nodes seen so far may give cheaper ways in
+  star_.set_rewire(true);
+  after_first_ = star_on_;
+  const StarPort port{[this](long long budget, long long best) { return star_search(budget, best); },
+                      [this] { return open_.empty(); }};
+  Stats extra;
+  improve(*instance_, dist_, *options_, first_ms, star_on_ ? &port : nullptr, plan, extra);
+  extra.set("star_rewirings", star_.rewirings());
+  Result result = finish(SolveStatus::kSolved, std::move(plan));
+  for (const auto& [key, value] : extra.entries()) result.stats.set(key, value);
+  return result;
+}
+
+// LaCAM* after the first solution: goal nodes and nodes that cannot beat
+// `best_soc` are popped unexpanded; a cheaper way to the goal ends the call.
+std::vector<Config> Search::star_search(long long budget, long long best_soc) {
+  for (long long k = 0; k < budget && !open_.empty() && star_.g(goal_id_) >= reported_g_; ++k) {
+    if (options_->deadline.expired()) break;
+    const std::int32_t id = open_.back();
+    if (is_goal(id) || star_.cannot_beat(id, best_soc)) {
+      open_.pop_back();
+      continue;
+    }
+    step(id);
+  }
+  if (star_.g(goal_id_) >= reported_g_) return {};
+  reported_g_ = star_.g(goal_id_);
+  return backtrack(goal_id_);
 }
 
 }  // namespace

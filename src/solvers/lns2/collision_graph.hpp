@@ -63,6 +63,8 @@ class PathPool {
   void set_path(int agent, Path path);
   // Removes the agent's path and returns it.
   Path take_path(int agent);
+  // Agents whose current path (goal-hold included) sweeps `cell`.
+  const std::vector<int>& agents_on_cell(int cell) const { return cell_agents_[cell]; }
   // Longest path length - 1 over all agents (0 when none).
   int makespan() const;
 

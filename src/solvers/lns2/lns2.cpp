@@ -104,6 +104,13 @@ class Solver {
   double first_solution_ms_ = -1;
   long long first_solution_soc_ = -1;
   std::string collisions_over_time_;
+  std::string soc_over_time_;  // refine: "ms:soc;..." at the first solution and each improvement
+  long long soc_ = -1;
+  void sample_soc() {
+    if (!soc_over_time_.empty()) soc_over_time_ += ';';
+    soc_over_time_ += std::to_string(static_cast<long long>(deadline().elapsed_ms())) + ":" +
+                      std::to_string(soc_);
+  }
 };
 
 bool Solver::compute_distances(Result& result) {
@@ -317,6 +324,10 @@ Outcome Solver::refine_iteration(bool& stop) {
   }
   const bool accept = complete && new_soc <= old_soc;
   if (!accept) restore(agents, old_paths);
+  if (accept && new_soc < old_soc) {
+    soc_ += new_soc - old_soc;
+    sample_soc();
+  }
   refine_selector_.update(accept ? static_cast<double>(old_soc - new_soc) : 0.0,
                           static_cast<int>(agents.size()));
   ++iterations_;
@@ -350,6 +361,7 @@ void Solver::write_stats(Result& result) const {
   }
   if (params_.refine) {
     result.stats.set("refine_iterations", static_cast<long long>(refine_iterations_));
+    result.stats.set("soc_over_time", soc_over_time_);
     result.stats.set("refine_weights", refine_selector_.describe());
   }
 }
@@ -367,6 +379,8 @@ Result Solver::run() {
   if (solved) {
     first_solution_ms_ = deadline().elapsed_ms();
     first_solution_soc_ = soc();
+    soc_ = first_solution_soc_;
+    sample_soc();
     bool stop = false;
     while (params_.refine && !stop && iterations_left() && !deadline().expired()) {
       if (refine_iteration(stop) == Outcome::kTimeout) break;

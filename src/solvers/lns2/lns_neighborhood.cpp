@@ -51,6 +51,8 @@ std::string to_string(NeighborhoodKind kind) {
       return "randomwalk";
     case NeighborhoodKind::kRandom:
       return "random";
+    case NeighborhoodKind::kIntersection:
+      return "intersection";
   }
   return "random";
 }
@@ -59,6 +61,7 @@ std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name) {
   if (name == "collision") return NeighborhoodKind::kCollision;
   if (name == "randomwalk") return NeighborhoodKind::kRandomWalk;
   if (name == "random") return NeighborhoodKind::kRandom;
+  if (name == "intersection") return NeighborhoodKind::kIntersection;
   return std::nullopt;
 }
 
@@ -148,6 +151,45 @@ std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed) {
     members.push_back(all[i]);
   }
   std::sort(members.begin(), members.end());
+  return members;
+}
+
+namespace {
+
+int passable_neighbours(const Grid& grid, int cell) {
+  const int x = grid.x(cell), y = grid.y(cell);
+  return grid.passable(x + 1, y) + grid.passable(x - 1, y) + grid.passable(x, y + 1) +
+         grid.passable(x, y - 1);
+}
+
+}  // namespace
+
+std::vector<int> intersection_neighborhood(const NeighborhoodContext& ctx, int seed) {
+  std::vector<int> members = {seed};
+  const Path& path = ctx.pool.path(seed);
+  if (path.empty()) return members;
+  const Grid& grid = ctx.model.grid();
+  const int start = path[ctx.rng() % path.size()].cell;
+  std::vector<char> seen(grid.num_cells(), 0);
+  std::vector<int> queue = {start};
+  seen[start] = 1;
+  for (std::size_t head = 0; head < queue.size() && static_cast<int>(members.size()) < wanted(ctx);
+       ++head) {
+    const int cell = queue[head];
+    if (passable_neighbours(grid, cell) >= 3) {
+      for (int j : ctx.pool.agents_on_cell(cell)) {
+        if (static_cast<int>(members.size()) >= wanted(ctx)) break;
+        insert_sorted(members, j);
+      }
+    }
+    const int x = grid.x(cell), y = grid.y(cell);
+    const int next[4][2] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
+    for (const auto& [nx, ny] : next) {
+      if (!grid.passable(nx, ny) || seen[grid.cell(nx, ny)]) continue;
+      seen[grid.cell(nx, ny)] = 1;
+      queue.push_back(grid.cell(nx, ny));
+    }
+  }
   return members;
 }
 

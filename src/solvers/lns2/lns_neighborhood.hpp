@@ -16,9 +16,11 @@
 
 namespace mawpf {
 
-enum class NeighborhoodKind : std::uint8_t { kCollision, kRandomWalk, kRandom };
+// kIntersection is used by LaCAM's anytime refinement (src/solvers/lacam/refiner.hpp).
+enum class NeighborhoodKind : std::uint8_t { kCollision, kRandomWalk, kRandom, kIntersection };
 std::string to_string(NeighborhoodKind kind);
-// "collision" | "randomwalk" | "random"; nothing for anything else ("adaptive" included).
+// "collision" | "randomwalk" | "random" | "intersection"; nothing for anything else
+// ("adaptive" included).
 std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name);
 
 // The heuristics that `--neighborhood name` selects: all three for
@@ -57,6 +59,11 @@ std::vector<int> random_walk_neighborhood(const NeighborhoodContext& ctx, int se
                                           const WalkFilter& filter);
 // `seed` (if >= 0) plus agents drawn uniformly at random.
 std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed);
+// MAPF-LNS "intersection" (Li et al., IJCAI 2021): `seed` plus the agents whose
+// paths sweep the intersection cells (three or more passable 4-neighbours)
+// nearest to a random cell of `seed`'s path, found by breadth-first search over
+// the grid from that cell, until N agents or the search ends.
+std::vector<int> intersection_neighborhood(const NeighborhoodContext& ctx, int seed);
 
 // Roulette-wheel choice among destroy heuristics with the LNS2 weight update:
 // after an iteration of heuristic k that improved the objective by d > 0 with

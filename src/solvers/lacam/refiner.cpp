@@ -1,0 +1,157 @@
+#include "solvers/lacam/refiner.hpp"
+
+#include <algorithm>
+
+#include "mawpf/search/space_time_astar.hpp"
+#include "mawpf/solvers/solver.hpp"
+
+namespace mawpf::lacam {
+namespace {
+
+// Least t from which the path rests at its last state (SPEC 5 cost).
+int path_cost(const Path& p) {
+  int t = static_cast<int>(p.size()) - 1;
+  while (t > 0 && p[t - 1] == p.back()) --t;
+  return t;
+}
+
+}  // namespace
+
+Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamParams& params,
+                 std::uint64_t seed)
+    : instance_(instance),
+      tables_(tables),
+      n_(instance.num_agents()),
+      size_(std::max(1, std::min(params.refine_neighbor_size, instance.num_agents()))),
+      table_(*instance.model),
+      pool_(*instance.model, instance.num_agents()),
+      graph_(instance.num_agents()),
+      rng_(seed ^ 0x726566696e657221ULL),
+      selector_({NeighborhoodKind::kRandomWalk, NeighborhoodKind::kIntersection,
+                 NeighborhoodKind::kRandom},
+                params.refine_reaction, params.refine_decay),
+      tabu_(instance.num_agents(), 0) {
+  for (int i = 0; i < n_; ++i) distances_.push_back(tables_.get(i, instance.starts[i]));
+}
+
+void Refiner::commit(int agent, Path path) {
+  table_.reserve_path(agent, path);
+  pool_.set_path(agent, std::move(path));
+}
+
+void Refiner::load(const std::vector<Config>& plan) {
+  table_.clear();
+  costs_ = agent_costs(plan, instance_.goals);
+  soc_ = 0;
+  for (int i = 0; i < n_; ++i) {
+    Path path;
+    for (int t = 0; t <= costs_[i]; ++t) path.push_back(plan[t][i]);
+    soc_ += costs_[i];
+    commit(i, std::move(path));
+  }
+  optimal_ = false;
+}
+
+std::vector<Config> Refiner::plan() const {
+  std::size_t length = 1;
+  for (const Path& p : pool_.paths()) length = std::max(length, p.size());
+  std::vector<Config> out(length, Config(n_));
+  for (int i = 0; i < n_; ++i) {
+    const Path& p = pool_.path(i);
+    for (std::size_t t = 0; t < length; ++t) out[t][i] = p[std::min(t, p.size() - 1)];
+  }
+  return out;
+}
+
+// The most delayed agent (c_i - c*_i) that was not a seed since the last
+// reset; -1 when no agent is delayed.
+int Refiner::pick_delayed_agent() {
+  for (int round = 0; round < 2; ++round) {
+    int best = -1, best_delay = 0;
+    for (int a = 0; a < n_; ++a) {
+      const int delay = costs_[a] - distances_[a];
+      if (delay > best_delay && !tabu_[a]) {
+        best = a;
+        best_delay = delay;
+      }
+    }
+    if (best >= 0) {
+      tabu_[best] = 1;
+      return best;
+    }
+    std::fill(tabu_.begin(), tabu_.end(), 0);  // every delayed agent was a seed: start over
+  }
+  return -1;
+}
+
+std::vector<int> Refiner::neighborhood(NeighborhoodKind kind) {
+  const NeighborhoodContext ctx{*instance_.model, pool_, graph_, rng_, size_};
+  const int seed = pick_delayed_agent();
+  if (seed < 0) return {};
+  if (kind == NeighborhoodKind::kRandom) return random_neighborhood(ctx, seed);
+  if (kind == NeighborhoodKind::kIntersection) return intersection_neighborhood(ctx, seed);
+  // Walk only where a path cheaper than the agent's current one could go.
+  const WalkFilter cheaper = [this](int agent, const AgentState& next, int t_next) {
+    const int h = tables_.get(agent, next);
+    return h != DistanceTable::kUnreachable && t_next + h < costs_[agent];
+  };
+  return random_walk_neighborhood(ctx, seed, cheaper);
+}
+
+bool Refiner::step(const Deadline& deadline) {
+  const NeighborhoodKind kind = selector_.choose(rng_);
+  const std::vector<int> agents = neighborhood(kind);
+  if (agents.empty()) {
+    optimal_ = true;
+    return false;
+  }
+  long long old_soc = 0, new_soc = 0;
+  std::vector<Path> old_paths;
+  for (int a : agents) {
+    old_soc += costs_[a];
+    Path p = pool_.take_path(a);
+    table_.remove_path(a, p);
+    old_paths.push_back(std::move(p));
+  }
+  std::vector<int> order = agents;
+  shuffle_agents(order, rng_);
+  // The agents still to plan need at least their c*: each search gets the
+  // cost that is left for it, so hopeless neighbourhoods fail fast.
+  long long rest = 0;
+  for (int a : agents) rest += distances_[a];
+  bool complete = true;
+  for (int a : order) {
+    rest -= distances_[a];
+    const long long budget = old_soc - new_soc - rest;
+    if (budget < distances_[a]) {
+      complete = false;
+      break;
+    }
+    AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
+                                     instance_.starts[a], deadline, static_cast<int>(budget));
+    expansions_ += r.expansions;
+    if (r.status != AStarStatus::kFound) {
+      complete = false;
+      break;
+    }
+    new_soc += path_cost(r.path);
+    commit(a, std::move(r.path));
+  }
+  const bool accept = complete && new_soc <= old_soc;
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    const int a = agents[k];
+    if (!accept) {
+      if (pool_.has_path(a)) table_.remove_path(a, pool_.take_path(a));
+      commit(a, std::move(old_paths[k]));
+    }
+    costs_[a] = path_cost(pool_.path(a));
+  }
+  if (accept) soc_ += new_soc - old_soc;
+  selector_.update(accept ? static_cast<double>(old_soc - new_soc) : 0.0,
+                   static_cast<int>(agents.size()));
+  ++iterations_;
+  if (accept && new_soc < old_soc) ++improvements_;
+  return accept && new_soc < old_soc;
+}
+
+}  // namespace mawpf::lacam

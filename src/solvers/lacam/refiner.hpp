@@ -1,0 +1,71 @@
+#pragma once
+// Anytime refinement of a solution (MAPF-LNS, Li et al. IJCAI 2021, as in
+// lacam3's refiner, with the MAWPF space-time A*): destroy the paths of a
+// neighbourhood of agents, replan them one by one in a random order against
+// everyone else's fixed paths (hard constraints, reservation table), keep the
+// new paths when every agent found one and SoC did not grow, else restore.
+//
+// Neighbourhoods, chosen by LNS2's adaptive weights: a random walk from the
+// most delayed agent that was not a seed yet (a walk only through states from
+// which the agent could still beat its current cost), agents sharing the
+// intersections near a delayed agent's path, and uniformly random agents.
+// All randomness from one std::mt19937_64: same seed, same iterations.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mawpf/model/instance.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/search/reservation_table.hpp"
+#include "mawpf/solvers/solver_params.hpp"
+#include "mawpf/util/deadline.hpp"
+#include "solvers/lns2/collision_graph.hpp"
+#include "solvers/lns2/lns_neighborhood.hpp"
+
+namespace mawpf::lacam {
+
+class Refiner {
+ public:
+  // `tables` are the solver's distance tables (not owned; extended lazily).
+  Refiner(const Instance& instance, DistanceTables& tables, const LacamParams& params,
+          std::uint64_t seed);
+
+  // Makes `plan` (a solution, Q_0..Q_k) the current one.
+  void load(const std::vector<Config>& plan);
+  // One destroy-and-replan iteration; true when SoC went down.
+  bool step(const Deadline& deadline);
+  // No agent is delayed: SoC equals the lower bound, nothing left to refine.
+  bool optimal() const { return optimal_; }
+  long long soc() const { return soc_; }
+  // The current solution as Q_0..Q_k (agents that arrived early wait at their goals).
+  std::vector<Config> plan() const;
+
+  long long iterations() const { return iterations_; }
+  long long improvements() const { return improvements_; }
+  std::int64_t expansions() const { return expansions_; }
+  std::string weights() const { return selector_.describe(); }
+
+ private:
+  std::vector<int> neighborhood(NeighborhoodKind kind);
+  int pick_delayed_agent();
+  void commit(int agent, Path path);
+
+  const Instance& instance_;
+  DistanceTables& tables_;
+  const int n_;
+  const int size_;
+  ReservationTable table_;
+  PathPool pool_;
+  CollisionGraph graph_;  // empty: refinement keeps plans collision-free
+  std::mt19937_64 rng_;
+  AdaptiveSelector selector_;
+  std::vector<int> distances_;  // c*_i
+  std::vector<int> costs_;      // current cost of each agent
+  std::vector<char> tabu_;      // agents already used as seeds since the last reset
+  long long soc_ = 0;
+  bool optimal_ = false;
+  long long iterations_ = 0, improvements_ = 0;
+  std::int64_t expansions_ = 0;
+};
+
+}  // namespace mawpf::lacam

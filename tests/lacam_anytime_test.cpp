@@ -1,0 +1,131 @@
+// Anytime LaCAM (--anytime): LaCAM* continuation, LNS refinement, both.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <numeric>
+#include <string>
+
+#include "mawpf/io/scenario.hpp"
+#include "mawpf/solvers/lacam.hpp"
+#include "mawpf/validate/validator.hpp"
+#include "solvers/lacam/lacam_star.hpp"
+#include "test_util.hpp"
+
+namespace mawpf {
+namespace {
+
+constexpr auto expect_valid = testing::expect_solved_and_valid;
+
+Instance generated(const std::string& map, int agents, std::uint64_t seed) {
+  return generate_instance(testing::shared_map(map), agents, ModelParams{}, seed);
+}
+
+SolveOptions anytime_options(std::uint64_t seed, AnytimeMode mode, int rounds) {
+  SolveOptions o = testing::solve_options(seed, 60000);
+  o.params.lacam.anytime = true;
+  o.params.lacam.anytime_mode = mode;
+  o.params.lacam.anytime_iterations = rounds;
+  return o;
+}
+
+long long soc(const Instance& instance, const Result& result) {
+  const std::vector<int> costs = agent_costs(result.plan, instance.goals);
+  return std::accumulate(costs.begin(), costs.end(), 0LL);
+}
+
+long long stat(const Result& result, const std::string& key) {
+  const std::string* v = result.stats.find(key);
+  EXPECT_NE(v, nullptr) << key;
+  return v ? std::stoll(*v) : -1;
+}
+
+// --anytime changes nothing before the first solution: same SoC, and in
+// refine mode (no LaCAM* bookkeeping) the very same search effort; the final
+// plan is valid and no worse.
+TEST(LacamAnytime, FirstSolutionUnchangedAndNeverWorse) {
+  const Instance instance = generated("random-32-32-20", 60, 4);
+  const Result plain = lacam::solve(instance, testing::solve_options(4, 60000));
+  expect_valid(instance, plain);
+  for (AnytimeMode mode : {AnytimeMode::kStar, AnytimeMode::kRefine, AnytimeMode::kBoth}) {
+    SCOPED_TRACE(static_cast<int>(mode));
+    const Result r = lacam::solve(instance, anytime_options(4, mode, 60));
+    expect_valid(instance, r);
+    EXPECT_EQ(stat(r, "first_solution_soc"), soc(instance, plain));
+    EXPECT_LE(soc(instance, r), soc(instance, plain));
+    EXPECT_EQ(stat(r, "anytime_rounds"), 60);
+    const std::string* curve = r.stats.find("soc_over_time");
+    ASSERT_NE(curve, nullptr);
+    EXPECT_NE(curve->find(":" + std::to_string(soc(instance, plain))), std::string::npos);
+    if (mode == AnytimeMode::kRefine) {
+      EXPECT_EQ(stat(r, "hl_nodes"), stat(plain, "hl_nodes"));
+      EXPECT_EQ(stat(r, "pibt_calls"), stat(plain, "pibt_calls"));
+      EXPECT_GT(stat(r, "refine_iterations"), 0);
+    }
+  }
+}
+
+// A run bounded by rounds is reproducible, and refinement does improve
+// LaCAM's first plan on a crowded map.
+TEST(LacamAnytime, SameSeedSamePlanAndRefinementImproves) {
+  const Instance instance = generated("warehouse-10-20-10-2-2", 80, 2);
+  const SolveOptions o = anytime_options(9, AnytimeMode::kBoth, 150);
+  const Result a = lacam::solve(instance, o);
+  const Result b = lacam::solve(instance, o);
+  expect_valid(instance, a);
+  EXPECT_EQ(a.plan, b.plan);
+  EXPECT_EQ(stat(a, "refine_improvements"), stat(b, "refine_improvements"));
+  EXPECT_LT(soc(instance, a), stat(a, "first_solution_soc"));
+  EXPECT_GT(stat(a, "refine_improvements"), 0);
+}
+
+// LaCAM* alone: with rewiring and pruning the search ends (the stack empties)
+// on a small instance, so the anytime loop stops before its round limit, and
+// the plan is the cheapest of the search's graph: here the lower bound.
+TEST(LacamAnytime, StarExhaustsSmallInstance) {
+  auto grid = testing::inline_map("....\n.@..\n....");
+  const Instance instance = make_instance(grid, ModelParams{},
+                                          {testing::at(*grid, 0, 0, 0), testing::at(*grid, 3, 2, 4)},
+                                          {testing::at(*grid, 3, 0, 0), testing::at(*grid, 0, 2, 4)});
+  const Result r = lacam::solve(instance, anytime_options(1, AnytimeMode::kStar, 1000000));
+  expect_valid(instance, r);
+  EXPECT_LT(stat(r, "anytime_rounds"), 1000000);
+  EXPECT_LE(soc(instance, r), stat(r, "first_solution_soc"));
+}
+
+TEST(LacamAnytime, EdgeLossCountsAgentsNotResting) {
+  const Config goals = {AgentState{1, 0, 0}, AgentState{2, 0, 0}};
+  const Config from = {AgentState{1, 0, 0}, AgentState{3, 0, 0}};
+  // Agent 0 rests at its goal, agent 1 arrives in the second step.
+  const std::vector<Config> edge = {{AgentState{1, 0, 0}, AgentState{3, 0, 0}},
+                                    {AgentState{1, 0, 0}, AgentState{2, 0, 0}},
+                                    {AgentState{1, 0, 0}, AgentState{2, 0, 0}}};
+  EXPECT_EQ(lacam::edge_loss(from, edge, goals), 2);
+}
+
+TEST(LacamAnytime, CommandLineFlags) {
+  using testing::run_cli;
+  testing::TempDir dir;
+  const std::string map = testing::maps_dir() + "/random-32-32-20.map";
+  const std::string scen = dir.path("a.scen"), result = dir.path("r.txt");
+  ASSERT_EQ(run_cli({"gen", "-m", map, "-N", "40", "--seed", "2", "-o", scen}).code, 0);
+  const auto solve = run_cli({"solve", "-m", map, "-i", scen, "-N", "40", "--anytime",
+                              "--anytime-mode", "refine", "-t", "1", "-o", result});
+  ASSERT_EQ(solve.code, 0) << solve.err;
+  EXPECT_EQ(run_cli({"validate", "-m", map, result, "-i", scen}).code, 0);
+  std::ifstream in(result);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("soc_over_time="), std::string::npos);
+  EXPECT_NE(text.find("first_solution_ms="), std::string::npos);
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--anytime-mode", "star"},           // without --anytime
+        std::vector<std::string>{"--anytime", "--anytime-mode", "x"},  // unknown mode
+        std::vector<std::string>{"--anytime", "--solver", "pp"}}) {    // lacam only
+    std::vector<std::string> args = {"solve", "-m", map, "-i", scen, "-N", "40", "-o", result};
+    args.insert(args.end(), bad.begin(), bad.end());
+    EXPECT_EQ(run_cli(args).code, 2);
+  }
+}
+
+}  // namespace
+}  // namespace mawpf
