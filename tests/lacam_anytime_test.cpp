@@ -68,7 +68,7 @@ TEST(LacamAnytime, FirstSolutionUnchangedAndNeverWorse) {
 // A run bounded by rounds is reproducible, and refinement does improve
 // LaCAM's first plan on a crowded map.
 TEST(LacamAnytime, SameSeedSamePlanAndRefinementImproves) {
-  const Instance instance = generated("warehouse-10-20-10-2-2", 80, 2);
+  const Instance instance = generated("random-32-32-20", 70, 2);
   const SolveOptions o = anytime_options(9, AnytimeMode::kBoth, 150);
   const Result a = lacam::solve(instance, o);
   const Result b = lacam::solve(instance, o);

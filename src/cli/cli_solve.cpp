@@ -72,6 +72,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->check(CLI::Range(1, 1 << 20)),
        {"lacam"});
+  bind(app.add_option("--refine-max-expansions", f.params.lacam.refine_max_expansions,
+                      "lacam --anytime: expansions of one replanning search (0: no cap)")
+           ->capture_default_str()
+           ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40)),
+       {"lacam"});
   bind(app.add_option("--neighborhood", f.params.lns2.neighborhood,
                       "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
            ->capture_default_str()
@@ -103,7 +108,7 @@ void check_solver_flags(const SolveFlags& f) {
     const std::string name = opt->get_name();
     if (opt->count() > 0 && name.rfind("--anytime-", 0) == 0 && !f.params.lacam.anytime)
       throw UsageError(name + " needs --anytime");
-    if (opt->count() > 0 && name == "--refine-neighbor-size" && !f.params.lacam.anytime)
+    if (opt->count() > 0 && name.rfind("--refine-", 0) == 0 && !f.params.lacam.anytime)
       throw UsageError(name + " needs --anytime");
   }
   if (!(f.seconds > 0)) throw UsageError("-t must be positive");

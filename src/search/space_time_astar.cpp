@@ -16,15 +16,21 @@ struct Node {
 
 struct OpenEntry {
   std::int32_t f;
+  std::int32_t h;
   std::int32_t g;
   std::int32_t node;
 };
 
-// Pops the smallest f; among equal f the deeper node (larger g), which reaches
-// the goal sooner; then the newer node, so that the order is deterministic.
+// Pops the smallest f; among equal f the node nearer the goal (smaller h), then
+// the deeper one (larger g), then the newer one, so that the order is
+// deterministic. Where g + h >= hold time, smaller h at equal f is larger g;
+// where the goal's hold time dominates f (another agent crosses the goal
+// late), the h tie-break heads for the goal and waits near it instead of
+// expanding the whole space-time volume up to the hold time.
 struct OpenOrder {
   bool operator()(const OpenEntry& a, const OpenEntry& b) const {
     if (a.f != b.f) return a.f > b.f;
+    if (a.h != b.h) return a.h > b.h;
     if (a.g != b.g) return a.g < b.g;
     return a.node < b.node;
   }
@@ -91,7 +97,7 @@ class SeenMap {
 class Search {
  public:
   Search(const MotionModel& model, DistanceTable& to_goal, const ReservationTable& table, int agent,
-         const Deadline& deadline, int max_cost)
+         const Deadline& deadline, const AStarLimits& limits)
       : model_(model),
         to_goal_(to_goal),
         table_(table),
@@ -100,7 +106,9 @@ class Search {
         goal_(to_goal.goal()),
         hold_time_(table.earliest_hold_time(agent, goal_.cell)),
         t_static_(table.max_time() + 1),
-        max_cost_(max_cost < 0 ? std::numeric_limits<int>::max() : max_cost) {}
+        max_cost_(limits.max_cost < 0 ? std::numeric_limits<int>::max() : limits.max_cost),
+        max_expansions_(limits.max_expansions > 0 ? limits.max_expansions
+                                                  : std::numeric_limits<std::int64_t>::max()) {}
 
   AStarResult run(const AgentState& start);
 
@@ -126,6 +134,7 @@ class Search {
   const int hold_time_;
   const int t_static_;
   const int max_cost_;
+  const std::int64_t max_expansions_;
   std::vector<Node> nodes_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
   SeenMap seen_;
@@ -140,7 +149,7 @@ void Search::push(const AgentState& s, int t, int parent, int h) {
     seen->g = t;
   }
   nodes_.push_back(Node{s, t, parent});
-  open_.push(OpenEntry{f_value(t, h), t, static_cast<std::int32_t>(nodes_.size() - 1)});
+  open_.push(OpenEntry{f_value(t, h), h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
   ++result_.generated;
 }
 
@@ -169,7 +178,8 @@ AStarResult Search::run(const AgentState& start) {
   push(start, 0, -1, h0);
   while (!open_.empty()) {
     const OpenEntry top = open_.top();
-    if (top.f > max_cost_) break;  // f is a lower bound on the cost of every path left
+    // f is a lower bound on the cost of every path left.
+    if (top.f > max_cost_ || result_.expansions >= max_expansions_) break;
     open_.pop();
     const Node& node = nodes_[top.node];
     Seen& seen = seen_.at(key(node.state, node.t));
@@ -194,9 +204,9 @@ AStarResult Search::run(const AgentState& start) {
 
 AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
                              const ReservationTable& table, int agent, const AgentState& start,
-                             const Deadline& deadline, int max_cost) {
+                             const Deadline& deadline, const AStarLimits& limits) {
   if (deadline.expired()) return AStarResult{AStarStatus::kTimeout, {}, 0, 0};
-  return Search(model, to_goal, table, agent, deadline, max_cost).run(start);
+  return Search(model, to_goal, table, agent, deadline, limits).run(start);
 }
 
 }  // namespace mawpf

@@ -31,12 +31,18 @@ struct AStarResult {
 // Plans `agent` from `start` (time 0) to `to_goal.goal()` against `table`,
 // which must not hold the agent's own path. `to_goal` is the agent's distance
 // table (lazily extended by the search). Checks `deadline` every 1024
-// expansions and returns kTimeout once it has expired. With max_cost >= 0 only
-// paths that end (and hold the goal) by t = max_cost are sought: kNoPath as soon
-// as the least f exceeds it. Refinement (LaCAM --anytime) needs no path that
-// cannot pay off, and this bound spares it most of the space-time volume.
+// expansions and returns kTimeout once it has expired.
+//
+// Limits for callers that need no path beyond a bound (LaCAM --anytime's
+// refinement): with max_cost >= 0 only paths that end (and hold the goal) by
+// t = max_cost are sought, kNoPath as soon as the least f exceeds it; with
+// max_expansions > 0 the search gives up (kNoPath) after that many expansions.
+struct AStarLimits {
+  int max_cost = -1;
+  std::int64_t max_expansions = 0;
+};
 AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
                              const ReservationTable& table, int agent, const AgentState& start,
-                             const Deadline& deadline, int max_cost = -1);
+                             const Deadline& deadline, const AStarLimits& limits = {});
 
 }  // namespace mawpf

@@ -35,7 +35,11 @@ struct LacamParams {
   // iterations each); 0: until the deadline. Makes anytime runs reproducible.
   int anytime_iterations = 0;
   int star_quantum = 16;          // LaCAM* high-level iterations per anytime round
-  int refine_neighbor_size = 8;   // agents replanned per refinement iteration
+  int refine_neighbor_size = 2;   // agents replanned per refinement iteration (2 > 4 > 8 measured)
+  // Expansions of one replanning search before it gives up (0: none). Where
+  // another agent crosses a goal late, the hold time flattens f and proving a
+  // path optimal means expanding the whole space-time volume before it.
+  std::int64_t refine_max_expansions = 20000;
   double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
   double refine_decay = 0.01;
 };

@@ -1,6 +1,7 @@
 #include "solvers/lacam/refiner.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/solver.hpp"
@@ -23,12 +24,13 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       tables_(tables),
       n_(instance.num_agents()),
       size_(std::max(1, std::min(params.refine_neighbor_size, instance.num_agents()))),
+      max_expansions_(params.refine_max_expansions),
       table_(*instance.model),
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
       rng_(seed ^ 0x726566696e657221ULL),
-      selector_({NeighborhoodKind::kRandomWalk, NeighborhoodKind::kIntersection,
-                 NeighborhoodKind::kRandom},
+      selector_({NeighborhoodKind::kRandomWalk, NeighborhoodKind::kGoal,
+                 NeighborhoodKind::kIntersection, NeighborhoodKind::kRandom},
                 params.refine_reaction, params.refine_decay),
       tabu_(instance.num_agents(), 0) {
   for (int i = 0; i < n_; ++i) distances_.push_back(tables_.get(i, instance.starts[i]));
@@ -87,9 +89,11 @@ int Refiner::pick_delayed_agent() {
 std::vector<int> Refiner::neighborhood(NeighborhoodKind kind) {
   const NeighborhoodContext ctx{*instance_.model, pool_, graph_, rng_, size_};
   const int seed = pick_delayed_agent();
+  seed_ = seed;
   if (seed < 0) return {};
   if (kind == NeighborhoodKind::kRandom) return random_neighborhood(ctx, seed);
   if (kind == NeighborhoodKind::kIntersection) return intersection_neighborhood(ctx, seed);
+  if (kind == NeighborhoodKind::kGoal) return goal_neighborhood(ctx, seed);
   // Walk only where a path cheaper than the agent's current one could go.
   const WalkFilter cheaper = [this](int agent, const AgentState& next, int t_next) {
     const int h = tables_.get(agent, next);
@@ -113,8 +117,11 @@ bool Refiner::step(const Deadline& deadline) {
     table_.remove_path(a, p);
     old_paths.push_back(std::move(p));
   }
+  // The delayed seed first (the others' paths out of its way, it can take its
+  // short path), then the rest in a random order.
   std::vector<int> order = agents;
   shuffle_agents(order, rng_);
+  std::swap(*std::find(order.begin(), order.end(), seed_), order.front());
   // The agents still to plan need at least their c*: each search gets the
   // cost that is left for it, so hopeless neighbourhoods fail fast.
   long long rest = 0;
@@ -128,7 +135,8 @@ bool Refiner::step(const Deadline& deadline) {
       break;
     }
     AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
-                                     instance_.starts[a], deadline, static_cast<int>(budget));
+                                     instance_.starts[a], deadline,
+                                     AStarLimits{static_cast<int>(budget), max_expansions_});
     expansions_ += r.expansions;
     if (r.status != AStarStatus::kFound) {
       complete = false;

@@ -54,6 +54,7 @@ class Refiner {
   DistanceTables& tables_;
   const int n_;
   const int size_;
+  const std::int64_t max_expansions_;
   ReservationTable table_;
   PathPool pool_;
   CollisionGraph graph_;  // empty: refinement keeps plans collision-free
@@ -62,6 +63,7 @@ class Refiner {
   std::vector<int> distances_;  // c*_i
   std::vector<int> costs_;      // current cost of each agent
   std::vector<char> tabu_;      // agents already used as seeds since the last reset
+  int seed_ = -1;  // the delayed agent of the current neighbourhood
   long long soc_ = 0;
   bool optimal_ = false;
   long long iterations_ = 0, improvements_ = 0;

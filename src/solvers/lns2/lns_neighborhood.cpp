@@ -53,6 +53,8 @@ std::string to_string(NeighborhoodKind kind) {
       return "random";
     case NeighborhoodKind::kIntersection:
       return "intersection";
+    case NeighborhoodKind::kGoal:
+      return "goal";
   }
   return "random";
 }
@@ -62,6 +64,7 @@ std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name) {
   if (name == "randomwalk") return NeighborhoodKind::kRandomWalk;
   if (name == "random") return NeighborhoodKind::kRandom;
   if (name == "intersection") return NeighborhoodKind::kIntersection;
+  if (name == "goal") return NeighborhoodKind::kGoal;
   return std::nullopt;
 }
 
@@ -164,19 +167,20 @@ int passable_neighbours(const Grid& grid, int cell) {
 
 }  // namespace
 
-std::vector<int> intersection_neighborhood(const NeighborhoodContext& ctx, int seed) {
-  std::vector<int> members = {seed};
-  const Path& path = ctx.pool.path(seed);
-  if (path.empty()) return members;
+namespace {
+
+// Agents on the cells nearest to `start` (breadth-first over the grid), on
+// intersection cells only if `intersections_only`, added to `members` until N.
+void add_agents_near(const NeighborhoodContext& ctx, int start, bool intersections_only,
+                     std::vector<int>& members) {
   const Grid& grid = ctx.model.grid();
-  const int start = path[ctx.rng() % path.size()].cell;
   std::vector<char> seen(grid.num_cells(), 0);
   std::vector<int> queue = {start};
   seen[start] = 1;
   for (std::size_t head = 0; head < queue.size() && static_cast<int>(members.size()) < wanted(ctx);
        ++head) {
     const int cell = queue[head];
-    if (passable_neighbours(grid, cell) >= 3) {
+    if (!intersections_only || passable_neighbours(grid, cell) >= 3) {
       for (int j : ctx.pool.agents_on_cell(cell)) {
         if (static_cast<int>(members.size()) >= wanted(ctx)) break;
         insert_sorted(members, j);
@@ -190,6 +194,21 @@ std::vector<int> intersection_neighborhood(const NeighborhoodContext& ctx, int s
       queue.push_back(grid.cell(nx, ny));
     }
   }
+}
+
+}  // namespace
+
+std::vector<int> intersection_neighborhood(const NeighborhoodContext& ctx, int seed) {
+  std::vector<int> members = {seed};
+  const Path& path = ctx.pool.path(seed);
+  if (!path.empty()) add_agents_near(ctx, path[ctx.rng() % path.size()].cell, true, members);
+  return members;
+}
+
+std::vector<int> goal_neighborhood(const NeighborhoodContext& ctx, int seed) {
+  std::vector<int> members = {seed};
+  const Path& path = ctx.pool.path(seed);
+  if (!path.empty()) add_agents_near(ctx, path.back().cell, false, members);
   return members;
 }
 

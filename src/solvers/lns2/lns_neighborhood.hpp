@@ -17,9 +17,15 @@
 namespace mawpf {
 
 // kIntersection is used by LaCAM's anytime refinement (src/solvers/lacam/refiner.hpp).
-enum class NeighborhoodKind : std::uint8_t { kCollision, kRandomWalk, kRandom, kIntersection };
+enum class NeighborhoodKind : std::uint8_t {
+  kCollision,
+  kRandomWalk,
+  kRandom,
+  kIntersection,
+  kGoal
+};
 std::string to_string(NeighborhoodKind kind);
-// "collision" | "randomwalk" | "random" | "intersection"; nothing for anything else
+// "collision" | "randomwalk" | "random" | "intersection" | "goal"; nothing for anything else
 // ("adaptive" included).
 std::optional<NeighborhoodKind> parse_neighborhood(const std::string& name);
 
@@ -64,6 +70,10 @@ std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed);
 // nearest to a random cell of `seed`'s path, found by breadth-first search over
 // the grid from that cell, until N agents or the search ends.
 std::vector<int> intersection_neighborhood(const NeighborhoodContext& ctx, int seed);
+// `seed` plus the agents whose paths sweep `seed`'s goal cell (they may hold
+// it up: its hold time is after their last visit), then those of the cells
+// nearest to it (breadth-first), until N agents.
+std::vector<int> goal_neighborhood(const NeighborhoodContext& ctx, int seed);
 
 // Roulette-wheel choice among destroy heuristics with the LNS2 weight update:
 // after an iteration of heuristic k that improved the objective by d > 0 with
