@@ -9,119 +9,11 @@
 #include <unordered_set>
 
 #include "mawpf/search/distance_table.hpp"
-#include "solvers/lacam/anytime.hpp"
-#include "solvers/lacam/lacam_star.hpp"
+#include "solvers/lacam/lacam_search.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
 
 namespace mawpf::lacam {
-namespace {
-
-// A constraint node of a high-level node's tree: at depth d it fixes agent
-// order[d-1] to `state` (a MotionModel index) in Q_1, on top of the
-// constraints of its parent (-1 for the root, which constrains nothing).
-struct LowNode {
-  std::int32_t parent;
-  std::uint32_t state;
-};
-
-// Work (PIBT calls, deterministic unlike time) without progress before the
-// first restart; about a second of generator work on a laptop core.
-constexpr long long kInitialPatience = 300000;
-
-struct HighNode {
-  std::int32_t parent = -1;
-  std::uint32_t edge_begin = 0;  // macro: intermediate configs Q_1..Q_{L-1} in edges_
-  std::uint32_t edge_count = 0;
-  std::vector<float> priorities;
-  // The constraint tree in creation order, which is BFS order: the FIFO of
-  // unvisited constraint nodes is [tree_head, size). A deque grows without
-  // copying (no latency spikes when a tree reaches millions of nodes).
-  std::deque<LowNode> tree;
-  std::size_t tree_head = 0;
-  bool exhausted() const { return tree_head == tree.size(); }
-};
-
-class Search {
- public:
-  Search(const Instance& instance, const SolveOptions& options);
-  Result run();
-
- private:
-  // Packed configurations: node k is configs_[k*n .. k*n+n).
-  struct ConfigKeyHash {
-    const Search* s;
-    std::size_t operator()(std::int32_t id) const noexcept { return s->hash_config(id); }
-  };
-  struct ConfigKeyEq {
-    const Search* s;
-    bool operator()(std::int32_t a, std::int32_t b) const noexcept { return s->same_config(a, b); }
-  };
-
-  std::size_t hash_config(std::int32_t id) const;
-  bool same_config(std::int32_t a, std::int32_t b) const;
-  const std::uint32_t* packed(std::int32_t id) const { return configs_.data() + static_cast<std::size_t>(id) * n_; }
-  void pack(const Config& q, std::vector<std::uint32_t>& out) const;
-  void unpack(const std::uint32_t* p, Config& q) const;
-
-  std::int32_t add_node(const std::vector<Config>& edge, std::int32_t parent);
-  void star_record(const std::vector<Config>& edge, std::int32_t parent, std::int32_t to,
-                   bool known);
-  void step(std::int32_t id);
-  Result solved(std::int32_t goal);
-  std::vector<Config> star_search(long long budget, long long best_soc);
-  void watch_progress(std::int32_t created);
-  bool is_goal(std::int32_t id) const;
-  void load_top(std::int32_t id);
-  int collect_constraints(std::int32_t id, std::size_t low);
-  void expand_low(std::int32_t id, std::size_t low, int depth);
-  bool successor(int depth, std::vector<Config>& edge);
-  std::vector<Config> backtrack(std::int32_t id) const;
-  Result finish(SolveStatus status, std::vector<Config> plan) const;
-
-  const Instance* instance_;
-  const SolveOptions* options_;
-  const MotionModel* model_;
-  int n_;
-  bool macro_;
-  DistanceTables dist_;
-  pibt::Generator generator_;
-  std::mt19937_64 rng_;
-
-  std::vector<std::uint32_t> configs_;
-  std::vector<std::uint32_t> edges_;
-  std::vector<HighNode> nodes_;
-  long long low_nodes_ = 0;
-  std::unordered_set<std::int32_t, ConfigKeyHash, ConfigKeyEq> explored_;
-  std::vector<std::int32_t> open_;
-
-  // The decoded configuration and order of the node being expanded.
-  std::int32_t top_ = -1;
-  Config top_config_;
-  std::vector<int> top_order_;
-  std::vector<pibt::Constraint> constraints_;
-  std::vector<Config> edge_scratch_;
-  Config fixed_config_;
-  long long checks_ = 0, check_failures_ = 0;
-  long long soc_lb_ = -1;  // sum of c*_i once known
-
-  // Restarts on stagnation: when `patience_` PIBT calls pass without a new
-  // node of smaller h (sum of distances to goal), the root is pushed on top
-  // of the stack again (the explored table and all nodes are kept, so the
-  // search stays complete); the patience doubles after each restart.
-  long long patience_ = kInitialPatience;
-  long long since_best_ = 0;
-  long long calls_seen_ = 0;
-  long long best_h_ = std::numeric_limits<long long>::max();
-  long long restarts_ = 0;
-
-  // --anytime with LaCAM*: g-values and known edges from the start (the
-  // search itself is unchanged until the first solution), rewiring after it.
-  bool star_on_ = false;
-  bool after_first_ = false;
-  StarGraph star_;
-  std::int32_t goal_id_ = -1;
-  std::int64_t reported_g_ = 0;  // g of the goal when last handed out
-};
+namespace detail {
 
 Search::Search(const Instance& instance, const SolveOptions& options)
     : instance_(&instance),
@@ -188,24 +80,6 @@ std::int32_t Search::add_node(const std::vector<Config>& edge, std::int32_t pare
   nodes_.push_back(std::move(node));
   open_.push_back(id);
   return id;
-}
-
-// LaCAM* (lacam_star.hpp): the edge parent -> `to` (add_node runs right after
-// load_top(parent), so top_config_ is its source). A known node reached again
-// goes back on the stack once the first solution is found, as in LaCAM*.
-void Search::star_record(const std::vector<Config>& edge, std::int32_t parent, std::int32_t to,
-                         bool known) {
-  const StarGraph::Edge e{parent, to, parent < 0 ? 0 : edge_loss(top_config_, edge, instance_->goals),
-                          static_cast<std::uint32_t>(edges_.size() / std::max(n_, 1)),
-                          static_cast<std::uint32_t>(edge.size() - 1)};
-  if (!known) {
-    std::int64_t h = 0;
-    for (int i = 0; i < n_; ++i) h += dist_.agent(i).get(edge.back()[i]);
-    return star_.add_node(e, h);
-  }
-  for (std::size_t t = 0; t + 1 < edge.size(); ++t) pack(edge[t], edges_);
-  star_.link(e);
-  if (after_first_ && !nodes_[to].exhausted()) open_.push_back(to);
 }
 
 void Search::watch_progress(std::int32_t created) {
@@ -368,47 +242,10 @@ void Search::step(std::int32_t id) {
   watch_progress(created ? static_cast<std::int32_t>(nodes_.size()) - 1 : -1);
 }
 
-// The first solution; with --anytime, improved until the deadline (anytime.hpp).
-Result Search::solved(std::int32_t goal) {
-  std::vector<Config> plan = backtrack(goal);
-  if (!options_->params.lacam.anytime) return finish(SolveStatus::kSolved, std::move(plan));
-  const double first_ms = options_->deadline.elapsed_ms();
-  goal_id_ = goal;
-  reported_g_ = star_on_ ? star_.g(goal) : 0;
-  star_.settle();  // the edges to known nodes seen so far may give cheaper ways in
-  star_.set_rewire(true);
-  after_first_ = star_on_;
-  const StarPort port{[this](long long budget, long long best) { return star_search(budget, best); },
-                      [this] { return open_.empty(); }};
-  Stats extra;
-  improve(*instance_, dist_, *options_, first_ms, star_on_ ? &port : nullptr, plan, extra);
-  extra.set("star_rewirings", star_.rewirings());
-  Result result = finish(SolveStatus::kSolved, std::move(plan));
-  for (const auto& [key, value] : extra.entries()) result.stats.set(key, value);
-  return result;
-}
-
-// LaCAM* after the first solution: goal nodes and nodes that cannot beat
-// `best_soc` are popped unexpanded; a cheaper way to the goal ends the call.
-std::vector<Config> Search::star_search(long long budget, long long best_soc) {
-  for (long long k = 0; k < budget && !open_.empty() && star_.g(goal_id_) >= reported_g_; ++k) {
-    if (options_->deadline.expired()) break;
-    const std::int32_t id = open_.back();
-    if (is_goal(id) || star_.cannot_beat(id, best_soc)) {
-      open_.pop_back();
-      continue;
-    }
-    step(id);
-  }
-  if (star_.g(goal_id_) >= reported_g_) return {};
-  reported_g_ = star_.g(goal_id_);
-  return backtrack(goal_id_);
-}
-
-}  // namespace
+}  // namespace detail
 
 Result solve(const Instance& instance, const SolveOptions& options) {
-  Search search(instance, options);
+  detail::Search search(instance, options);
   return search.run();
 }
 

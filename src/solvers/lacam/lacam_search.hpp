@@ -1,0 +1,126 @@
+#pragma once
+// The LaCAM search (see mawpf/solvers/lacam.hpp), shared by lacam.cpp (the
+// search) and lacam_anytime.cpp (what --anytime adds to it: LaCAM* after the
+// first solution). Private to the solver.
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <random>
+#include <unordered_set>
+#include <vector>
+
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/solvers/solver.hpp"
+#include "solvers/lacam/lacam_star.hpp"
+#include "solvers/pibt/pibt_generator.hpp"
+
+namespace mawpf::lacam::detail {
+
+// A constraint node of a high-level node's tree: at depth d it fixes agent
+// order[d-1] to `state` (a MotionModel index) in Q_1, on top of the
+// constraints of its parent (-1 for the root, which constrains nothing).
+struct LowNode {
+  std::int32_t parent;
+  std::uint32_t state;
+};
+
+// Work (PIBT calls, deterministic unlike time) without progress before the
+// first restart; about a second of generator work on a laptop core.
+constexpr long long kInitialPatience = 300000;
+
+struct HighNode {
+  std::int32_t parent = -1;
+  std::uint32_t edge_begin = 0;  // macro: intermediate configs Q_1..Q_{L-1} in edges_
+  std::uint32_t edge_count = 0;
+  std::vector<float> priorities;
+  // The constraint tree in creation order, which is BFS order: the FIFO of
+  // unvisited constraint nodes is [tree_head, size). A deque grows without
+  // copying (no latency spikes when a tree reaches millions of nodes).
+  std::deque<LowNode> tree;
+  std::size_t tree_head = 0;
+  bool exhausted() const { return tree_head == tree.size(); }
+};
+
+class Search {
+ public:
+  Search(const Instance& instance, const SolveOptions& options);
+  Result run();
+
+ private:
+  // Packed configurations: node k is configs_[k*n .. k*n+n).
+  struct ConfigKeyHash {
+    const Search* s;
+    std::size_t operator()(std::int32_t id) const noexcept { return s->hash_config(id); }
+  };
+  struct ConfigKeyEq {
+    const Search* s;
+    bool operator()(std::int32_t a, std::int32_t b) const noexcept { return s->same_config(a, b); }
+  };
+
+  std::size_t hash_config(std::int32_t id) const;
+  bool same_config(std::int32_t a, std::int32_t b) const;
+  const std::uint32_t* packed(std::int32_t id) const { return configs_.data() + static_cast<std::size_t>(id) * n_; }
+  void pack(const Config& q, std::vector<std::uint32_t>& out) const;
+  void unpack(const std::uint32_t* p, Config& q) const;
+
+  std::int32_t add_node(const std::vector<Config>& edge, std::int32_t parent);
+  void star_record(const std::vector<Config>& edge, std::int32_t parent, std::int32_t to,
+                   bool known);
+  void step(std::int32_t id);
+  Result solved(std::int32_t goal);
+  std::vector<Config> star_search(long long budget, long long best_soc);
+  void watch_progress(std::int32_t created);
+  bool is_goal(std::int32_t id) const;
+  void load_top(std::int32_t id);
+  int collect_constraints(std::int32_t id, std::size_t low);
+  void expand_low(std::int32_t id, std::size_t low, int depth);
+  bool successor(int depth, std::vector<Config>& edge);
+  std::vector<Config> backtrack(std::int32_t id) const;
+  Result finish(SolveStatus status, std::vector<Config> plan) const;
+
+  const Instance* instance_;
+  const SolveOptions* options_;
+  const MotionModel* model_;
+  int n_;
+  bool macro_;
+  DistanceTables dist_;
+  pibt::Generator generator_;
+  std::mt19937_64 rng_;
+
+  std::vector<std::uint32_t> configs_;
+  std::vector<std::uint32_t> edges_;
+  std::vector<HighNode> nodes_;
+  long long low_nodes_ = 0;
+  std::unordered_set<std::int32_t, ConfigKeyHash, ConfigKeyEq> explored_;
+  std::vector<std::int32_t> open_;
+
+  // The decoded configuration and order of the node being expanded.
+  std::int32_t top_ = -1;
+  Config top_config_;
+  std::vector<int> top_order_;
+  std::vector<pibt::Constraint> constraints_;
+  std::vector<Config> edge_scratch_;
+  Config fixed_config_;
+  long long checks_ = 0, check_failures_ = 0;
+  long long soc_lb_ = -1;  // sum of c*_i once known
+
+  // Restarts on stagnation: when `patience_` PIBT calls pass without a new
+  // node of smaller h (sum of distances to goal), the root is pushed on top
+  // of the stack again (the explored table and all nodes are kept, so the
+  // search stays complete); the patience doubles after each restart.
+  long long patience_ = kInitialPatience;
+  long long since_best_ = 0;
+  long long calls_seen_ = 0;
+  long long best_h_ = std::numeric_limits<long long>::max();
+  long long restarts_ = 0;
+
+  // --anytime with LaCAM*: g-values and known edges from the start (the
+  // search itself is unchanged until the first solution), rewiring after it.
+  bool star_on_ = false;
+  bool after_first_ = false;
+  StarGraph star_;
+  std::int32_t goal_id_ = -1;
+  std::int64_t reported_g_ = 0;  // g of the goal when last handed out
+};
+
+}  // namespace mawpf::lacam::detail
