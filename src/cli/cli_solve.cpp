@@ -72,6 +72,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->check(CLI::Range(1, 1 << 20)),
        {"lacam"});
+  bind(app.add_option("--refine-slack", f.params.lacam.refine_slack,
+                      "lacam --anytime: steps a replanned agent may lose (-1: any)")
+           ->capture_default_str()
+           ->check(CLI::Range(-1, 1 << 20)),
+       {"lacam"});
   bind(app.add_option("--refine-max-expansions", f.params.lacam.refine_max_expansions,
                       "lacam --anytime: expansions of one replanning search (0: no cap)")
            ->capture_default_str()

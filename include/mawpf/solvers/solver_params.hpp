@@ -39,7 +39,10 @@ struct LacamParams {
   // Expansions of one replanning search before it gives up (0: none). Where
   // another agent crosses a goal late, the hold time flattens f and proving a
   // path optimal means expanding the whole space-time volume before it.
-  std::int64_t refine_max_expansions = 20000;
+  std::int64_t refine_max_expansions = 8000;
+  // A replanned agent may end at most this much later than before (< 0: any
+  // amount the neighbourhood's SoC allows); small values fail hopeless searches early.
+  int refine_slack = -1;
   double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
   double refine_decay = 0.01;
 };

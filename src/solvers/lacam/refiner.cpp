@@ -1,7 +1,6 @@
 #include "solvers/lacam/refiner.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/solver.hpp"
@@ -25,6 +24,7 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       n_(instance.num_agents()),
       size_(std::max(1, std::min(params.refine_neighbor_size, instance.num_agents()))),
       max_expansions_(params.refine_max_expansions),
+      slack_(params.refine_slack < 0 ? 1 << 20 : params.refine_slack),
       table_(*instance.model),
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
@@ -93,13 +93,44 @@ std::vector<int> Refiner::neighborhood(NeighborhoodKind kind) {
   if (seed < 0) return {};
   if (kind == NeighborhoodKind::kRandom) return random_neighborhood(ctx, seed);
   if (kind == NeighborhoodKind::kIntersection) return intersection_neighborhood(ctx, seed);
-  if (kind == NeighborhoodKind::kGoal) return goal_neighborhood(ctx, seed);
+  if (kind == NeighborhoodKind::kGoal) return late_crossers(seed);
   // Walk only where a path cheaper than the agent's current one could go.
   const WalkFilter cheaper = [this](int agent, const AgentState& next, int t_next) {
     const int h = tables_.get(agent, next);
     return h != DistanceTable::kUnreachable && t_next + h < costs_[agent];
   };
   return random_walk_neighborhood(ctx, seed, cheaper);
+}
+
+// `seed` and the agents that sweep its goal cell at or after t = c*_seed, latest
+// first, at most kMaxGoalNeighborhood in all: while they cross it, the seed
+// cannot hold its goal (its cost is at least the hold time), so they are
+// replanned with it, after it, around its goal.
+std::vector<int> Refiner::late_crossers(int seed) {
+  const int goal = instance_.goals[seed].cell;
+  std::vector<std::pair<int, int>> late;  // (-last visit, agent)
+  for (int j : pool_.agents_on_cell(goal)) {
+    const Path& p = pool_.path(j);
+    if (j == seed) continue;
+    int last = -1;
+    for (int t = static_cast<int>(p.size()) - 1; t >= distances_[seed] && last < 0; --t) {
+      if (p[t].cell == goal) last = t;
+      if (t > 0) {
+        instance_.model->for_each_swept_cell(p[t - 1].cell, p[t].cell, [&](int c) {
+          if (c == goal && last < 0) last = t - 1;
+        });
+      }
+    }
+    if (last >= distances_[seed]) late.emplace_back(-last, j);
+  }
+  std::sort(late.begin(), late.end());
+  std::vector<int> members = {seed};
+  for (const auto& [minus_last, j] : late) {
+    if (static_cast<int>(members.size()) >= std::max(size_, kMaxGoalNeighborhood)) break;
+    members.push_back(j);
+  }
+  std::sort(members.begin(), members.end());
+  return members;
 }
 
 bool Refiner::step(const Deadline& deadline) {
@@ -129,7 +160,7 @@ bool Refiner::step(const Deadline& deadline) {
   bool complete = true;
   for (int a : order) {
     rest -= distances_[a];
-    const long long budget = old_soc - new_soc - rest;
+    const long long budget = std::min<long long>(old_soc - new_soc - rest, costs_[a] + slack_);
     if (budget < distances_[a]) {
       complete = false;
       break;

@@ -7,8 +7,9 @@
 //
 // Neighbourhoods, chosen by LNS2's adaptive weights: a random walk from the
 // most delayed agent that was not a seed yet (a walk only through states from
-// which the agent could still beat its current cost), agents sharing the
-// intersections near a delayed agent's path, and uniformly random agents.
+// which the agent could still beat its current cost), the agents that cross
+// its goal late (they set its hold time), agents sharing the intersections
+// near its path, and uniformly random agents; it is replanned first.
 // All randomness from one std::mt19937_64: same seed, same iterations.
 #include <cstdint>
 #include <string>
@@ -48,6 +49,8 @@ class Refiner {
  private:
   std::vector<int> neighborhood(NeighborhoodKind kind);
   int pick_delayed_agent();
+  std::vector<int> late_crossers(int seed);
+  static constexpr int kMaxGoalNeighborhood = 8;
   void commit(int agent, Path path);
 
   const Instance& instance_;
@@ -55,6 +58,7 @@ class Refiner {
   const int n_;
   const int size_;
   const std::int64_t max_expansions_;
+  const int slack_;
   ReservationTable table_;
   PathPool pool_;
   CollisionGraph graph_;  // empty: refinement keeps plans collision-free

@@ -169,10 +169,9 @@ int passable_neighbours(const Grid& grid, int cell) {
 
 namespace {
 
-// Agents on the cells nearest to `start` (breadth-first over the grid), on
-// intersection cells only if `intersections_only`, added to `members` until N.
-void add_agents_near(const NeighborhoodContext& ctx, int start, bool intersections_only,
-                     std::vector<int>& members) {
+// Agents on the intersection cells nearest to `start` (breadth-first over the
+// grid), added to `members` until N.
+void add_agents_near(const NeighborhoodContext& ctx, int start, std::vector<int>& members) {
   const Grid& grid = ctx.model.grid();
   std::vector<char> seen(grid.num_cells(), 0);
   std::vector<int> queue = {start};
@@ -180,7 +179,7 @@ void add_agents_near(const NeighborhoodContext& ctx, int start, bool intersectio
   for (std::size_t head = 0; head < queue.size() && static_cast<int>(members.size()) < wanted(ctx);
        ++head) {
     const int cell = queue[head];
-    if (!intersections_only || passable_neighbours(grid, cell) >= 3) {
+    if (passable_neighbours(grid, cell) >= 3) {
       for (int j : ctx.pool.agents_on_cell(cell)) {
         if (static_cast<int>(members.size()) >= wanted(ctx)) break;
         insert_sorted(members, j);
@@ -201,16 +200,10 @@ void add_agents_near(const NeighborhoodContext& ctx, int start, bool intersectio
 std::vector<int> intersection_neighborhood(const NeighborhoodContext& ctx, int seed) {
   std::vector<int> members = {seed};
   const Path& path = ctx.pool.path(seed);
-  if (!path.empty()) add_agents_near(ctx, path[ctx.rng() % path.size()].cell, true, members);
+  if (!path.empty()) add_agents_near(ctx, path[ctx.rng() % path.size()].cell, members);
   return members;
 }
 
-std::vector<int> goal_neighborhood(const NeighborhoodContext& ctx, int seed) {
-  std::vector<int> members = {seed};
-  const Path& path = ctx.pool.path(seed);
-  if (!path.empty()) add_agents_near(ctx, path.back().cell, false, members);
-  return members;
-}
 
 AdaptiveSelector::AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double reaction,
                                    double decay)

@@ -70,10 +70,7 @@ std::vector<int> random_neighborhood(const NeighborhoodContext& ctx, int seed);
 // nearest to a random cell of `seed`'s path, found by breadth-first search over
 // the grid from that cell, until N agents or the search ends.
 std::vector<int> intersection_neighborhood(const NeighborhoodContext& ctx, int seed);
-// `seed` plus the agents whose paths sweep `seed`'s goal cell (they may hold
-// it up: its hold time is after their last visit), then those of the cells
-// nearest to it (breadth-first), until N agents.
-std::vector<int> goal_neighborhood(const NeighborhoodContext& ctx, int seed);
+
 
 // Roulette-wheel choice among destroy heuristics with the LNS2 weight update:
 // after an iteration of heuristic k that improved the objective by d > 0 with
