@@ -13,6 +13,7 @@
 #include "mawpf/solvers/solver.hpp"
 #include "solvers/lacam/lacam_star.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
+#include "solvers/solver_setup.hpp"
 
 namespace mawpf::lacam::detail {
 
@@ -83,7 +84,8 @@ class Search {
   const MotionModel* model_;
   int n_;
   bool macro_;
-  DistanceTables dist_;
+  SolverSetup setup_;
+  DistanceTables& dist_;
   pibt::Generator generator_;
   std::mt19937_64 rng_;
 
@@ -102,7 +104,6 @@ class Search {
   std::vector<Config> edge_scratch_;
   Config fixed_config_;
   long long checks_ = 0, check_failures_ = 0;
-  long long soc_lb_ = -1;  // sum of c*_i once known
 
   // Restarts on stagnation: when `patience_` PIBT calls pass without a new
   // node of smaller h (sum of distances to goal), the root is pushed on top

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mawpf/search/space_time_astar.hpp"
+#include "mawpf/util/shuffle.hpp"
 #include "mawpf/solvers/solver.hpp"
 
 namespace mawpf::lacam {
@@ -151,7 +152,7 @@ bool Refiner::step(const Deadline& deadline) {
   // The delayed seed first (the others' paths out of its way, it can take its
   // short path), then the rest in a random order.
   std::vector<int> order = agents;
-  shuffle_agents(order, rng_);
+  portable_shuffle(order, rng_);
   std::swap(*std::find(order.begin(), order.end(), seed_), order.front());
   // The agents still to plan need at least their c*: each search gets the
   // cost that is left for it, so hopeless neighbourhoods fail fast.
