@@ -22,6 +22,7 @@ struct SolveFlags {
   std::string map, scen, output = "result.txt", solver = "lacam";
   std::string pibt_variant = to_string(PibtParams{}.variant);
   std::string neighborhood = to_string(Lns2Params{}.neighborhood);
+  std::string anytime_mode = to_string(LacamParams{}.anytime_mode);
   int agents = 0;
   double seconds = 10.0;
   std::uint64_t seed = 0;
@@ -57,6 +58,34 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        pibt_like);
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
        {"lacam"});
+  bind(app.add_flag("--anytime", f.params.lacam.anytime,
+                    "lacam: after the first solution, improve sum-of-costs until the time limit"),
+       {"lacam"});
+  bind(app.add_option("--anytime-mode", f.anytime_mode,
+                      "lacam --anytime: star (LaCAM*), refine (LNS on the plan) or both")
+           ->capture_default_str()
+           ->check(CLI::IsMember({"star", "refine", "both"})),
+       {"lacam"});
+  bind(app.add_option("--anytime-iterations", f.params.lacam.anytime_iterations,
+                      "lacam --anytime: stop after this many rounds (0: at the time limit)")
+           ->capture_default_str()
+           ->check(CLI::Range(0, 1 << 30)),
+       {"lacam"});
+  bind(app.add_option("--refine-neighbor-size", f.params.lacam.refine_neighbor_size,
+                      "lacam --anytime: agents replanned per refinement iteration")
+           ->capture_default_str()
+           ->check(CLI::Range(1, 1 << 20)),
+       {"lacam"});
+  bind(app.add_option("--refine-slack", f.params.lacam.refine_slack,
+                      "lacam --anytime: steps a replanned agent may lose (-1: any)")
+           ->capture_default_str()
+           ->check(CLI::Range(-1, 1 << 20)),
+       {"lacam"});
+  bind(app.add_option("--refine-max-expansions", f.params.lacam.refine_max_expansions,
+                      "lacam --anytime: expansions of one replanning search (0: no cap)")
+           ->capture_default_str()
+           ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40)),
+       {"lacam"});
   bind(app.add_option("--neighborhood", f.neighborhood,
                       "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
            ->capture_default_str()
@@ -84,6 +113,13 @@ void check_solver_flags(const SolveFlags& f) {
     }
   }
   if (f.agents < 1) throw UsageError("-N must be at least 1");
+  for (const auto& [opt, solvers] : f.solver_flags) {
+    const std::string name = opt->get_name();
+    if (opt->count() > 0 && name.rfind("--anytime-", 0) == 0 && !f.params.lacam.anytime)
+      throw UsageError(name + " needs --anytime");
+    if (opt->count() > 0 && name.rfind("--refine-", 0) == 0 && !f.params.lacam.anytime)
+      throw UsageError(name + " needs --anytime");
+  }
   if (!(f.seconds > 0)) throw UsageError("-t must be positive");
 }
 
@@ -135,6 +171,7 @@ int run_solve(const SolveFlags& f, Streams io) {
   // Both names were checked by CLI11 (IsMember) at parse time.
   options.params.pibt.variant = parse_pibt_variant(f.pibt_variant).value();
   options.params.lns2.neighborhood = parse_lns2_neighborhood(f.neighborhood).value();
+  options.params.lacam.anytime_mode = parse_anytime_mode(f.anytime_mode).value();
   options.threads = f.threads;
   options.log = [&io](std::string_view line) { io.err << line << "\n"; };
   Result result = solve(f.solver, instance, options);

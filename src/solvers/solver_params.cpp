@@ -30,4 +30,20 @@ std::optional<Lns2Neighborhood> parse_lns2_neighborhood(std::string_view name) {
   return std::nullopt;
 }
 
+std::string to_string(AnytimeMode mode) {
+  switch (mode) {
+    case AnytimeMode::kStar: return "star";
+    case AnytimeMode::kRefine: return "refine";
+    case AnytimeMode::kBoth: return "both";
+  }
+  return "both";
+}
+
+std::optional<AnytimeMode> parse_anytime_mode(std::string_view name) {
+  for (const AnytimeMode m : {AnytimeMode::kStar, AnytimeMode::kRefine, AnytimeMode::kBoth}) {
+    if (name == to_string(m)) return m;
+  }
+  return std::nullopt;
+}
+
 }  // namespace mawpf

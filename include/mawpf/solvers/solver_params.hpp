@@ -44,12 +44,34 @@ struct PibtParams {
   long long max_steps = 100000;
 };
 
+// What --anytime does after LaCAM's first solution (src/solvers/lacam/anytime.hpp).
+enum class AnytimeMode : std::uint8_t { kStar, kRefine, kBoth };
+std::string to_string(AnytimeMode mode);  // "star" | "refine" | "both"
+std::optional<AnytimeMode> parse_anytime_mode(std::string_view name);
+
 struct LacamParams {
   bool macro = false;  // commit all L configurations per expansion instead of one
   // Work (PIBT calls, deterministic unlike time) without a new node of
   // smaller h before the first restart; it doubles after each restart.
   // About a second of generator work on a laptop core. Not a CLI flag.
   long long initial_patience = 300000;
+  // After the first solution, improve SoC until the deadline (or anytime_iterations).
+  bool anytime = false;
+  AnytimeMode anytime_mode = AnytimeMode::kBoth;
+  // Anytime rounds (one refinement iteration and/or star_quantum LaCAM*
+  // iterations each); 0: until the deadline. Makes anytime runs reproducible.
+  int anytime_iterations = 0;
+  int star_quantum = 16;          // LaCAM* high-level iterations per anytime round
+  int refine_neighbor_size = 2;   // agents replanned per refinement iteration (2 > 4 > 8 measured)
+  // Expansions of one replanning search before it gives up (0: none). Where
+  // another agent crosses a goal late, the hold time flattens f and proving a
+  // path optimal means expanding the whole space-time volume before it.
+  std::int64_t refine_max_expansions = 8000;
+  // A replanned agent may end at most this much later than before (< 0: any
+  // amount the neighbourhood's SoC allows); small values fail hopeless searches early.
+  int refine_slack = -1;
+  double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
+  double refine_decay = 0.01;
 };
 
 struct Lns2Params {

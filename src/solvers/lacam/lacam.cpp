@@ -8,100 +8,11 @@
 
 #include "mawpf/util/hash.hpp"
 #include "mawpf/util/shuffle.hpp"
+#include "solvers/lacam/lacam_search.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
-#include "solvers/solver_setup.hpp"
 
 namespace mawpf::lacam {
-namespace {
-
-// A constraint node of a high-level node's tree: at depth d it fixes agent
-// order[d-1] to `state` (a MotionModel index) in Q_1, on top of the
-// constraints of its parent (-1 for the root, which constrains nothing).
-struct LowNode {
-  std::int32_t parent;
-  std::uint32_t state;
-};
-
-struct HighNode {
-  std::int32_t parent = -1;
-  std::uint32_t edge_begin = 0;  // macro: intermediate configs Q_1..Q_{L-1} in edges_
-  std::uint32_t edge_count = 0;
-  std::vector<float> priorities;
-  // The constraint tree in creation order, which is BFS order: the FIFO of
-  // unvisited constraint nodes is [tree_head, size). A deque grows without
-  // copying (no latency spikes when a tree reaches millions of nodes).
-  std::deque<LowNode> tree;
-  std::size_t tree_head = 0;
-  bool exhausted() const { return tree_head == tree.size(); }
-};
-
-class Search {
- public:
-  Search(const Instance& instance, const SolveOptions& options);
-  Result run();
-
- private:
-  // Packed configurations: node k is configs_[k*n .. k*n+n).
-  struct ConfigKeyHash {
-    const Search* s;
-    std::size_t operator()(std::int32_t id) const noexcept { return s->hash_config(id); }
-  };
-  struct ConfigKeyEq {
-    const Search* s;
-    bool operator()(std::int32_t a, std::int32_t b) const noexcept { return s->same_config(a, b); }
-  };
-
-  std::size_t hash_config(std::int32_t id) const;
-  bool same_config(std::int32_t a, std::int32_t b) const;
-  const std::uint32_t* packed(std::int32_t id) const { return configs_.data() + static_cast<std::size_t>(id) * n_; }
-  void pack(const Config& q, std::vector<std::uint32_t>& out) const;
-  void unpack(const std::uint32_t* p, Config& q) const;
-
-  std::int32_t add_node(const std::vector<Config>& edge, std::int32_t parent);
-  void watch_progress(std::int32_t created);
-  bool is_goal(std::int32_t id) const;
-  void load_top(std::int32_t id);
-  int collect_constraints(std::int32_t id, std::size_t low);
-  void expand_low(std::int32_t id, std::size_t low, int depth);
-  bool successor(int depth, std::vector<Config>& edge);
-  std::vector<Config> backtrack(std::int32_t id) const;
-  Result finish(SolveStatus status, std::vector<Config> plan) const;
-
-  const Instance* instance_;
-  const SolveOptions* options_;
-  const MotionModel* model_;
-  int n_;
-  bool macro_;
-  SolverSetup setup_;
-  DistanceTables& dist_;
-  pibt::Generator generator_;
-  std::mt19937_64 rng_;
-
-  std::vector<std::uint32_t> configs_;
-  std::vector<std::uint32_t> edges_;
-  std::vector<HighNode> nodes_;
-  long long low_nodes_ = 0;
-  std::unordered_set<std::int32_t, ConfigKeyHash, ConfigKeyEq> explored_;
-  std::vector<std::int32_t> open_;
-
-  // The decoded configuration and order of the node being expanded.
-  std::int32_t top_ = -1;
-  Config top_config_;
-  std::vector<int> top_order_;
-  std::vector<pibt::Constraint> constraints_;
-  Config fixed_config_;
-  long long checks_ = 0, check_failures_ = 0;
-
-  // Restarts on stagnation: when `patience_` PIBT calls pass without a new
-  // node of smaller h (sum of distances to goal), the root is pushed on top
-  // of the stack again (the explored table and all nodes are kept, so the
-  // search stays complete); the patience doubles after each restart.
-  long long patience_;  // LacamParams::initial_patience at first
-  long long since_best_ = 0;
-  long long calls_seen_ = 0;
-  long long best_h_ = std::numeric_limits<long long>::max();
-  long long restarts_ = 0;
-};
+namespace detail {
 
 Search::Search(const Instance& instance, const SolveOptions& options)
     : instance_(&instance),
@@ -114,7 +25,10 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       generator_(instance, dist_, options.params.pibt, options.seed),
       rng_(options.seed ^ 0x6c6163616d4d4157ULL),
       explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}),
-      patience_(options.params.lacam.initial_patience) {}
+      star_on_(options.params.lacam.anytime &&
+               options.params.lacam.anytime_mode != AnytimeMode::kRefine) {
+  patience_ = options.params.lacam.initial_patience;
+}
 
 std::size_t Search::hash_config(std::int32_t id) const {
   const std::uint32_t* p = packed(id);
@@ -141,11 +55,14 @@ void Search::unpack(const std::uint32_t* p, Config& q) const {
 std::int32_t Search::add_node(const std::vector<Config>& edge, std::int32_t parent) {
   const auto id = static_cast<std::int32_t>(nodes_.size());
   pack(edge.back(), configs_);
-  if (explored_.count(id) != 0) {
+  if (const auto known = explored_.find(id); known != explored_.end()) {
+    const std::int32_t known_id = *known;
     configs_.resize(static_cast<std::size_t>(id) * n_);
+    if (star_on_) star_record(edge, parent, known_id, true);
     return -1;
   }
   explored_.insert(id);
+  if (star_on_) star_record(edge, parent, id, false);
   HighNode node;
   node.parent = parent;
   node.edge_begin = static_cast<std::uint32_t>(edges_.size() / std::max(n_, 1));
@@ -252,14 +169,18 @@ bool Search::successor(int depth, std::vector<Config>& edge) {
 std::vector<Config> Search::backtrack(std::int32_t id) const {
   std::vector<Config> plan;
   Config q;
-  for (std::int32_t k = id; k >= 0; k = nodes_[k].parent) {
+  for (std::int32_t k = id; k >= 0;) {
     unpack(packed(k), q);
     plan.push_back(q);
+    // After the first solution LaCAM* may have rewired the node to a cheaper parent.
     const HighNode& node = nodes_[k];
-    for (std::uint32_t t = node.edge_count; t-- > 0;) {
-      unpack(edges_.data() + static_cast<std::size_t>(node.edge_begin + t) * n_, q);
+    const StarGraph::Edge tree{node.parent, k, 0, node.edge_begin, node.edge_count};
+    const StarGraph::Edge& link = after_first_ ? star_.parent(k) : tree;
+    for (std::uint32_t t = link.edge_count; t-- > 0;) {
+      unpack(edges_.data() + static_cast<std::size_t>(link.edge_begin + t) * n_, q);
       plan.push_back(q);
     }
+    k = link.from;
   }
   std::reverse(plan.begin(), plan.end());
   return plan;
@@ -283,33 +204,38 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
 Result Search::run() {
   if (const auto stop = setup_.prepare()) return finish(*stop, {});
   add_node({instance_->starts}, -1);
-  std::vector<Config> edge;
   while (!open_.empty()) {
     if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
     const std::int32_t id = open_.back();
-    if (is_goal(id)) return finish(SolveStatus::kSolved, backtrack(id));
-    HighNode& node = nodes_[id];
-    if (node.exhausted()) {
-      open_.pop_back();  // a duplicate entry (restart) pops at once
-      std::deque<LowNode>().swap(node.tree);
-      node.tree_head = 0;
-      node.priorities = {};
-      continue;
-    }
-    const std::size_t low = node.tree_head++;
-    load_top(id);
-    const int depth = collect_constraints(id, low);
-    expand_low(id, low, depth);
-    const bool created = successor(depth, edge) && add_node(edge, id) >= 0;
-    watch_progress(created ? static_cast<std::int32_t>(nodes_.size()) - 1 : -1);
+    if (is_goal(id)) return solved(id);
+    step(id);
   }
   return finish(SolveStatus::kUnsolvable, {});
 }
 
-}  // namespace
+// One high-level iteration on node `id` (the top of the stack).
+void Search::step(std::int32_t id) {
+  HighNode& node = nodes_[id];
+  if (node.exhausted()) {
+    open_.pop_back();  // a duplicate entry (restart) pops at once
+    std::deque<LowNode>().swap(node.tree);
+    node.tree_head = 0;
+    node.priorities = {};
+    return;
+  }
+  const std::size_t low = node.tree_head++;
+  load_top(id);
+  const int depth = collect_constraints(id, low);
+  expand_low(id, low, depth);
+  std::vector<Config>& edge = edge_scratch_;
+  const bool created = successor(depth, edge) && add_node(edge, id) >= 0;
+  watch_progress(created ? static_cast<std::int32_t>(nodes_.size()) - 1 : -1);
+}
+
+}  // namespace detail
 
 Result solve(const Instance& instance, const SolveOptions& options) {
-  Search search(instance, options);
+  detail::Search search(instance, options);
   return search.run();
 }
 

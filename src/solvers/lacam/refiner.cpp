@@ -1,0 +1,197 @@
+#include "solvers/lacam/refiner.hpp"
+
+#include <algorithm>
+
+#include "mawpf/search/space_time_astar.hpp"
+#include "mawpf/util/shuffle.hpp"
+#include "mawpf/solvers/solver.hpp"
+
+namespace mawpf::lacam {
+namespace {
+
+// Least t from which the path rests at its last state (SPEC 5 cost).
+int path_cost(const Path& p) {
+  int t = static_cast<int>(p.size()) - 1;
+  while (t > 0 && p[t - 1] == p.back()) --t;
+  return t;
+}
+
+}  // namespace
+
+Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamParams& params,
+                 std::uint64_t seed)
+    : instance_(instance),
+      tables_(tables),
+      n_(instance.num_agents()),
+      size_(std::max(1, std::min(params.refine_neighbor_size, instance.num_agents()))),
+      max_expansions_(params.refine_max_expansions),
+      slack_(params.refine_slack < 0 ? 1 << 20 : params.refine_slack),
+      table_(*instance.model),
+      pool_(*instance.model, instance.num_agents()),
+      graph_(instance.num_agents()),
+      rng_(seed ^ 0x726566696e657221ULL),
+      selector_({NeighborhoodKind::kRandomWalk, NeighborhoodKind::kGoal,
+                 NeighborhoodKind::kIntersection, NeighborhoodKind::kRandom},
+                params.refine_reaction, params.refine_decay),
+      tabu_(instance.num_agents(), 0) {
+  for (int i = 0; i < n_; ++i) distances_.push_back(tables_.get(i, instance.starts[i]));
+}
+
+void Refiner::commit(int agent, Path path) {
+  table_.reserve_path(agent, path);
+  pool_.set_path(agent, std::move(path));
+}
+
+void Refiner::load(const std::vector<Config>& plan) {
+  table_.clear();
+  costs_ = agent_costs(plan, instance_.goals);
+  soc_ = 0;
+  for (int i = 0; i < n_; ++i) {
+    Path path;
+    for (int t = 0; t <= costs_[i]; ++t) path.push_back(plan[t][i]);
+    soc_ += costs_[i];
+    commit(i, std::move(path));
+  }
+  optimal_ = false;
+}
+
+std::vector<Config> Refiner::plan() const {
+  std::size_t length = 1;
+  for (const Path& p : pool_.paths()) length = std::max(length, p.size());
+  std::vector<Config> out(length, Config(n_));
+  for (int i = 0; i < n_; ++i) {
+    const Path& p = pool_.path(i);
+    for (std::size_t t = 0; t < length; ++t) out[t][i] = p[std::min(t, p.size() - 1)];
+  }
+  return out;
+}
+
+// The most delayed agent (c_i - c*_i) that was not a seed since the last
+// reset; -1 when no agent is delayed.
+int Refiner::pick_delayed_agent() {
+  for (int round = 0; round < 2; ++round) {
+    int best = -1, best_delay = 0;
+    for (int a = 0; a < n_; ++a) {
+      const int delay = costs_[a] - distances_[a];
+      if (delay > best_delay && !tabu_[a]) {
+        best = a;
+        best_delay = delay;
+      }
+    }
+    if (best >= 0) {
+      tabu_[best] = 1;
+      return best;
+    }
+    std::fill(tabu_.begin(), tabu_.end(), 0);  // every delayed agent was a seed: start over
+  }
+  return -1;
+}
+
+std::vector<int> Refiner::neighborhood(NeighborhoodKind kind) {
+  const NeighborhoodContext ctx{*instance_.model, pool_, graph_, rng_, size_};
+  const int seed = pick_delayed_agent();
+  seed_ = seed;
+  if (seed < 0) return {};
+  if (kind == NeighborhoodKind::kRandom) return random_neighborhood(ctx, seed);
+  if (kind == NeighborhoodKind::kIntersection) return intersection_neighborhood(ctx, seed);
+  if (kind == NeighborhoodKind::kGoal) return late_crossers(seed);
+  // Walk only where a path cheaper than the agent's current one could go.
+  const WalkFilter cheaper = [this](int agent, const AgentState& next, int t_next) {
+    const int h = tables_.get(agent, next);
+    return h != DistanceTable::kUnreachable && t_next + h < costs_[agent];
+  };
+  return random_walk_neighborhood(ctx, seed, cheaper);
+}
+
+// `seed` and the agents that sweep its goal cell at or after t = c*_seed, latest
+// first, at most kMaxGoalNeighborhood in all: while they cross it, the seed
+// cannot hold its goal (its cost is at least the hold time), so they are
+// replanned with it, after it, around its goal.
+std::vector<int> Refiner::late_crossers(int seed) {
+  const int goal = instance_.goals[seed].cell;
+  std::vector<std::pair<int, int>> late;  // (-last visit, agent)
+  for (int j : pool_.agents_on_cell(goal)) {
+    const Path& p = pool_.path(j);
+    if (j == seed) continue;
+    int last = -1;
+    for (int t = static_cast<int>(p.size()) - 1; t >= distances_[seed] && last < 0; --t) {
+      if (p[t].cell == goal) last = t;
+      if (t > 0) {
+        instance_.model->for_each_swept_cell(p[t - 1].cell, p[t].cell, [&](int c) {
+          if (c == goal && last < 0) last = t - 1;
+        });
+      }
+    }
+    if (last >= distances_[seed]) late.emplace_back(-last, j);
+  }
+  std::sort(late.begin(), late.end());
+  std::vector<int> members = {seed};
+  for (const auto& [minus_last, j] : late) {
+    if (static_cast<int>(members.size()) >= std::max(size_, kMaxGoalNeighborhood)) break;
+    members.push_back(j);
+  }
+  std::sort(members.begin(), members.end());
+  return members;
+}
+
+bool Refiner::step(const Deadline& deadline) {
+  const NeighborhoodKind kind = selector_.choose(rng_);
+  const std::vector<int> agents = neighborhood(kind);
+  if (agents.empty()) {
+    optimal_ = true;
+    return false;
+  }
+  long long old_soc = 0, new_soc = 0;
+  std::vector<Path> old_paths;
+  for (int a : agents) {
+    old_soc += costs_[a];
+    Path p = pool_.take_path(a);
+    table_.remove_path(a, p);
+    old_paths.push_back(std::move(p));
+  }
+  // The delayed seed first (the others' paths out of its way, it can take its
+  // short path), then the rest in a random order.
+  std::vector<int> order = agents;
+  portable_shuffle(order, rng_);
+  std::swap(*std::find(order.begin(), order.end(), seed_), order.front());
+  // The agents still to plan need at least their c*: each search gets the
+  // cost that is left for it, so hopeless neighbourhoods fail fast.
+  long long rest = 0;
+  for (int a : agents) rest += distances_[a];
+  bool complete = true;
+  for (int a : order) {
+    rest -= distances_[a];
+    const long long budget = std::min<long long>(old_soc - new_soc - rest, costs_[a] + slack_);
+    if (budget < distances_[a]) {
+      complete = false;
+      break;
+    }
+    AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
+                                     instance_.starts[a], deadline,
+                                     AStarLimits{static_cast<int>(budget), max_expansions_});
+    expansions_ += r.expansions;
+    if (r.status != AStarStatus::kFound) {
+      complete = false;
+      break;
+    }
+    new_soc += path_cost(r.path);
+    commit(a, std::move(r.path));
+  }
+  const bool accept = complete && new_soc <= old_soc;
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    const int a = agents[k];
+    if (!accept) {
+      if (pool_.has_path(a)) table_.remove_path(a, pool_.take_path(a));
+      commit(a, std::move(old_paths[k]));
+    }
+    costs_[a] = path_cost(pool_.path(a));
+  }
+  if (accept) soc_ += new_soc - old_soc;
+  selector_.update(accept ? static_cast<double>(old_soc - new_soc) : 0.0,
+                   static_cast<int>(agents.size()));
+  ++iterations_;
+  if (accept && new_soc < old_soc) ++improvements_;
+  return accept && new_soc < old_soc;
+}
+
+}  // namespace mawpf::lacam
