@@ -1,6 +1,7 @@
 #include "mawpf/cli/cli.hpp"
 
 #include <iostream>
+#include <set>
 
 #include "cli/cli_internal.hpp"
 #include "mawpf/util/error.hpp"
@@ -18,14 +19,19 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App* validate = app.add_subcommand("validate", "check a result file against the model");
   CLI::App* view = app.add_subcommand("view", "write a self-contained HTML viewer of a result file");
   CLI::App* exporter = app.add_subcommand("export", "export a plan as JSON or for mapf-visualizer");
+  CLI::App* lifelong = app.add_subcommand("lifelong", "run a lifelong fleet: tasks handed out as agents finish");
+  CLI::App* gen_tasks = app.add_subcommand("gen-tasks", "generate a random lifelong task file");
   const Action gen_action = add_gen(*gen);
   const Action solve_action = add_solve(*solve);
   const Action validate_action = add_validate(*validate);
   const Action view_action = add_view(*view);
   const Action export_action = add_export(*exporter);
-  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "gen" && std::string(argv[1]) != "solve" &&
-      std::string(argv[1]) != "validate" && std::string(argv[1]) != "view" && std::string(argv[1]) != "export") {
-    err << "error: unknown command '" << argv[1] << "' (commands: gen, solve, validate, view, export)\n";
+  const Action lifelong_action = add_lifelong(*lifelong);
+  const Action gen_tasks_action = add_gen_tasks(*gen_tasks);
+  const std::set<std::string> commands = {"gen", "solve", "validate", "view", "export", "lifelong", "gen-tasks"};
+  if (argc > 1 && argv[1][0] != '-' && !commands.count(argv[1])) {
+    err << "error: unknown command '" << argv[1]
+        << "' (commands: gen, solve, validate, view, export, lifelong, gen-tasks)\n";
     return 2;
   }
   try {
@@ -43,6 +49,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (solve->parsed()) return solve_action(streams);
     if (view->parsed()) return view_action(streams);
     if (exporter->parsed()) return export_action(streams);
+    if (lifelong->parsed()) return lifelong_action(streams);
+    if (gen_tasks->parsed()) return gen_tasks_action(streams);
     return validate_action(streams);
   } catch (const InputError& e) {
     err << "error: " << e.what() << "\n";

@@ -8,7 +8,9 @@
 #include "mawpf/util/error.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
+#include "mawpf/io/tasks.hpp"
 #include "mawpf/io/text.hpp"
+#include "mawpf/validate/lifelong_validator.hpp"
 #include "mawpf/validate/validator.hpp"
 
 namespace mawpf::cli {
@@ -34,13 +36,13 @@ int run_gen(const GenFlags& f, Streams io) {
 }
 
 struct ValidateFlags {
-  std::string map, result, scen;
+  std::string map, result, scen, tasks;
 };
 
 // The reference instance: the scenario's when -i is given (headings of plain
 // lines from the result's seed), else the result's own starts and goals.
 Instance reference_instance(const ValidateFlags& f, std::shared_ptr<const Grid> grid, const ResultFile& r) {
-  if (f.scen.empty()) return make_instance(std::move(grid), r.params, r.starts, r.goals);
+  if (f.scen.empty()) return make_instance(std::move(grid), r.params, r.starts, r.lifelong ? r.starts : r.goals);
   std::uint64_t seed = 0;
   if (const auto it = r.keys.find("seed"); it != r.keys.end()) {
     const auto parsed = parse_double(it->second);
@@ -50,10 +52,25 @@ Instance reference_instance(const ValidateFlags& f, std::shared_ptr<const Grid> 
   return build_instance(std::move(grid), load_scenario(f.scen), r.agents, r.params, seed);
 }
 
+// A lifelong result (SPEC 8): steps checked, finishes recomputed from the tasks.
+int run_validate_lifelong(const ValidateFlags& f, const ResultFile& result, const Instance& instance, Streams io) {
+  if (f.tasks.empty()) throw UsageError(f.result + ": a lifelong result (lifelong=1) needs --tasks to be validated");
+  const TaskList tasks = load_tasks(f.tasks, *instance.grid);
+  const LifelongReport report = validate_lifelong_result(instance, result, tasks.cells);
+  if (!report.valid()) {
+    io.out << "invalid: " << report.violation->message << "\n";
+    return 1;
+  }
+  io.out << "valid: agents=" << result.agents << " solved=" << (result.solved ? 1 : 0)
+         << " lifelong=1 steps=" << report.steps_count << " tasks_finished=" << report.tasks_finished << "\n";
+  return 0;
+}
+
 int run_validate(const ValidateFlags& f, Streams io) {
   auto grid = load_shared_map(f.map);
   const ResultFile result = load_result(f.result, *grid);
   const Instance instance = reference_instance(f, grid, result);
+  if (result.lifelong || !f.tasks.empty()) return run_validate_lifelong(f, result, instance, io);
   ValidationReport report = validate_result(instance, result);
   if (report.valid() && result.solved && (result.starts != instance.starts || result.goals != instance.goals)) {
     Violation v;
@@ -89,6 +106,7 @@ Action add_validate(CLI::App& app) {
   app.add_option("-m,--map", flags->map, "MovingAI map file")->required();
   app.add_option("result", flags->result, "result file")->required();
   app.add_option("-i,--scen", flags->scen, "scenario to check starts and goals against");
+  app.add_option("--tasks", flags->tasks, "task file of a lifelong result (SPEC 8): finishes are recomputed");
   return [flags](Streams io) { return run_validate(*flags, io); };
 }
 

@@ -26,5 +26,7 @@ Action add_solve(CLI::App& app);
 Action add_validate(CLI::App& app);
 Action add_view(CLI::App& app);
 Action add_export(CLI::App& app);
+Action add_lifelong(CLI::App& app);
+Action add_gen_tasks(CLI::App& app);
 
 }  // namespace mawpf::cli

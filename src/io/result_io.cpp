@@ -33,16 +33,20 @@ std::string format_result(const ResultFile& r, const Grid& grid,
   out += "map_file=" + r.map_file + "\n";
   out += "solver=" + r.solver + "\n";
   out += "solved=" + std::string(r.solved ? "1" : "0") + "\n";
-  out += "soc=" + std::to_string(r.soc) + "\n";
-  out += "soc_lb=" + std::to_string(r.soc_lb) + "\n";
-  out += "makespan=" + std::to_string(r.makespan) + "\n";
+  if (r.lifelong) {
+    out += "lifelong=1\n";
+  } else {
+    out += "soc=" + std::to_string(r.soc) + "\n";
+    out += "soc_lb=" + std::to_string(r.soc_lb) + "\n";
+    out += "makespan=" + std::to_string(r.makespan) + "\n";
+  }
   out += "comp_time=" + format_ms(r.comp_time_ms) + "\n";
   out += "vmax=" + std::to_string(r.params.vmax) + "\n";
   out += "trot=" + std::to_string(trot) + "\n";
   out += "follower=" + to_string(r.params.follower) + "\n";
   for (const auto& [key, value] : extra) out += key + "=" + value + "\n";
   out += "starts=" + format_config(r.starts, grid, trot) + "\n";
-  out += "goals=" + format_config(r.goals, grid, trot) + "\n";
+  if (!r.lifelong) out += "goals=" + format_config(r.goals, grid, trot) + "\n";
   out += "solution=\n";
   for (std::size_t t = 0; t < r.plan.size(); ++t) {
     out += std::to_string(t) + ":" + format_config(r.plan[t], grid, trot) + "\n";
@@ -137,9 +141,12 @@ void read_header(ResultFile& r, const std::string& file, int last_line) {
   r.map_file = required(r, "map_file", file, last_line);
   r.solver = required(r, "solver", file, last_line);
   r.solved = required_int(r, "solved", file, last_line, 0, 1) == 1;
-  r.soc = required_int(r, "soc", file, last_line, -1, 1LL << 40);
-  r.soc_lb = required_int(r, "soc_lb", file, last_line, -1, 1LL << 40);
-  r.makespan = required_int(r, "makespan", file, last_line, -1, 1LL << 40);
+  r.lifelong = r.keys.count("lifelong") && required_int(r, "lifelong", file, last_line, 0, 1) == 1;
+  if (!r.lifelong) {
+    r.soc = required_int(r, "soc", file, last_line, -1, 1LL << 40);
+    r.soc_lb = required_int(r, "soc_lb", file, last_line, -1, 1LL << 40);
+    r.makespan = required_int(r, "makespan", file, last_line, -1, 1LL << 40);
+  }
   const auto ms = parse_double(required(r, "comp_time", file, last_line));
   if (!ms) throw InputError(file, r.key_lines.at("comp_time"), "'comp_time' is not a number");
   r.comp_time_ms = *ms;
@@ -173,6 +180,7 @@ ResultFile parse_result(const std::string& text, const std::string& file, const 
   const int last_line = static_cast<int>(lines.size());
   read_header(r, file, last_line);
   for (const char* key : {"starts", "goals"}) {
+    if (r.lifelong && std::string(key) == "goals") continue;  // SPEC 8: lifelong results have no goals
     required(r, key, file, last_line);
     Config config = StateListParser(r.keys[key], file, r.key_lines[key], grid, r.params.trot).parse();
     if (static_cast<int>(config.size()) != r.agents) {

@@ -1,5 +1,6 @@
 #include "mawpf/search/distance_table.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <thread>
 
@@ -10,6 +11,22 @@ DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal)
   const std::uint32_t g = model.index(goal);
   dist_[g] = 0;
   frontier_.push_back(g);
+}
+
+DistanceTable::DistanceTable(const MotionModel& model, AtRestIn goal)
+    : model_(&model), goal_{goal.cell, 0, 0}, dist_(model.num_states(), kUnreachable) {
+  reset(goal);
+}
+
+void DistanceTable::reset(AtRestIn goal) {
+  goal_ = AgentState{goal.cell, 0, 0};
+  std::fill(dist_.begin(), dist_.end(), kUnreachable);
+  frontier_.clear();
+  for (int h = 0; h < model_->num_headings(); ++h) {
+    const std::uint32_t g = model_->index(AgentState{goal.cell, static_cast<std::uint8_t>(h), 0});
+    dist_[g] = 0;
+    frontier_.push_back(g);
+  }
 }
 
 void DistanceTable::expand_one() {
@@ -57,7 +74,7 @@ DistanceTables::DistanceTables(const Instance& instance)
     : instance_(&instance), tables_(instance.num_agents()) {}
 
 DistanceTable& DistanceTables::agent(int i) {
-  if (!tables_[i]) tables_[i] = std::make_unique<DistanceTable>(*instance_->model, instance_->goals[i]);
+  if (!tables_[i]) tables_[i] = std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i]);
   return *tables_[i];
 }
 

@@ -74,8 +74,9 @@ int first_difference(const Config& a, const Config& b) {
 
 class PlanChecker {
  public:
-  PlanChecker(const Instance& instance, const std::vector<Config>& plan)
+  PlanChecker(const Instance& instance, const std::vector<Config>& plan, bool require_goal = true)
       : instance_(instance),
+        require_goal_(require_goal),
         model_(*instance.model),
         grid_(*instance.grid),
         plan_(plan),
@@ -85,7 +86,7 @@ class PlanChecker {
 
   std::optional<Violation> run() {
     if (plan_.empty()) return make_violation(-1, {}, -1, "empty-plan", "plan", "no configurations", grid_);
-    if (instance_.goals.size() != instance_.starts.size()) {
+    if (require_goal_ && instance_.goals.size() != instance_.starts.size()) {
       return make_violation(-1, {}, -1, "agent-count", "instance",
                             std::to_string(instance_.starts.size()) + " starts but " +
                                 std::to_string(instance_.goals.size()) + " goals",
@@ -98,7 +99,7 @@ class PlanChecker {
       if (auto v = check_steps(t)) return v;
       if (auto v = check_collisions(t)) return v;
     }
-    return check_goal();
+    return require_goal_ ? check_goal() : std::nullopt;
   }
 
  private:
@@ -266,6 +267,7 @@ class PlanChecker {
   }
 
   const Instance& instance_;
+  bool require_goal_;  // false for lifelong plans (SPEC 8): no final configuration
   const MotionModel& model_;
   const Grid& grid_;
   const std::vector<Config>& plan_;
@@ -327,6 +329,13 @@ ValidationReport validate_plan(const Instance& instance, const std::vector<Confi
   if (!plan.empty() && instance.goals.size() == n && all_sizes_match(plan, n)) {
     for (int c : agent_costs(plan, instance.goals)) report.soc += c;
   }
+  return report;
+}
+
+ValidationReport validate_steps(const Instance& instance, const std::vector<Config>& plan) {
+  ValidationReport report;
+  report.violation = PlanChecker(instance, plan, false).run();
+  if (!plan.empty()) report.makespan = static_cast<long long>(plan.size()) - 1;
   return report;
 }
 

@@ -17,6 +17,9 @@ struct ResultFile {
   std::string map_file;
   std::string solver;
   bool solved = false;
+  // A lifelong result (SPEC 8, key lifelong=1): no goals, soc, soc_lb or
+  // makespan; the lifelong keys (steps, tasks_finished, ...) are in `keys`.
+  bool lifelong = false;
   long long soc = 0;
   long long soc_lb = 0;
   long long makespan = 0;

@@ -24,6 +24,14 @@ class DistanceTable {
 
   // `model` is not owned and must outlive the table.
   DistanceTable(const MotionModel& model, const AgentState& goal);
+  // Distances to a goal *cell* (lifelong tasks, SPEC 8): every state of the
+  // cell at rest, any heading, is a goal (a multi-source backward search).
+  struct AtRestIn {
+    int cell;
+  };
+  DistanceTable(const MotionModel& model, AtRestIn goal);
+  // Restarts the table for a new goal cell, reusing its memory (no new pages).
+  void reset(AtRestIn goal);
 
   // Steps from `s` to the goal state; kUnreachable when there is no path.
   std::uint16_t get(const AgentState& s);
@@ -56,6 +64,9 @@ class DistanceTables {
  public:
   explicit DistanceTables(const Instance& instance);
   DistanceTable& agent(int i);
+  // Makes agent i use `table` (shared, e.g. one table per lifelong task cell)
+  // instead of the one for its instance goal.
+  void bind(int i, std::shared_ptr<DistanceTable> table) { tables_[i] = std::move(table); }
   std::uint16_t get(int i, const AgentState& s) { return agent(i).get(s); }
   // c*_i for every agent (from its start); kUnreachable entries mean no path.
   std::vector<int> start_distances();
@@ -68,7 +79,7 @@ class DistanceTables {
 
  private:
   const Instance* instance_;
-  std::vector<std::unique_ptr<DistanceTable>> tables_;
+  std::vector<std::shared_ptr<DistanceTable>> tables_;
 };
 
 }  // namespace mawpf

@@ -30,6 +30,10 @@ struct ValidationReport {
 // the model, legal steps, passable swept cells, collisions per follower mode.
 ValidationReport validate_plan(const Instance& instance, const std::vector<Config>& plan);
 
+// The same checks without the goal: Q_0 = S, every step legal and
+// collision-free (lifelong plans, SPEC 8). The goals are not consulted.
+ValidationReport validate_steps(const Instance& instance, const std::vector<Config>& plan);
+
 // Checks a result file: everything above for solved results, plus the
 // reported soc and makespan, agents count, and (for solved=0) no plan.
 // It also requires the result's model (vmax, trot, follower), starts and

@@ -67,6 +67,9 @@ class Generator {
   // True when the single step from -> to is collision-free (SPEC 4).
   bool step_is_free(const Config& from, const Config& to);
   const GeneratorStats& stats() const { return stats_; }
+  // Drops agent i's cached candidate ranking: needed when its distance table
+  // changes while its state does not (lifelong: a new task).
+  void forget_ranking(int i) { rankings_[i] = Ranking{}; }
 
  private:
   std::span<AgentState> chosen(int i) { return {chosen_.data() + i * horizon_, static_cast<std::size_t>(horizon_)}; }

@@ -1,0 +1,57 @@
+#pragma once
+// Lifelong MAWPF (SPEC 8): a fleet that keeps working. Tasks (cells) are
+// handed out in file order by the fixed assignment rule; the planner is the
+// rolling-horizon multi-step PIBT: each step it plans L steps from the current
+// configuration and commits the first, then hands out the tasks that were
+// finished.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "mawpf/model/instance.hpp"
+#include "mawpf/solvers/solver_params.hpp"
+
+namespace mawpf::lifelong {
+
+struct LifelongParams {
+  int steps = 1000;             // T
+  double step_time_ms = 1000;   // planning budget of one step (wall clock)
+  int prefetch = 64;            // upcoming tasks whose tables a worker thread builds ahead (0: no worker)
+  int table_cache_mb = 512;     // idle goal tables kept (LRU); tables in use are extra
+  int stuck_window = 100;       // W: steps without a new best distance that make an agent stuck
+  bool unstick = true;          // priority boost for stuck agents (docs/decisions.md)
+  PibtParams pibt;
+};
+
+// One committed step, for progress displays.
+struct StepInfo {
+  int t = 0;                  // Q_t was just committed
+  double step_ms = 0;         // planning time of this step
+  long long tasks_finished = 0;
+  double mean_step_ms = 0;
+  double max_step_ms = 0;
+};
+
+struct LifelongResult {
+  std::vector<Config> plan;  // Q_0 .. Q_T (fewer when not completed)
+  bool completed = false;    // all T steps planned
+  long long tasks_finished = 0;
+  std::vector<int> finished_per_agent;
+  std::vector<double> step_ms;      // wall clock per step
+  std::vector<double> step_cpu_ms;  // CPU time of the planning thread per step
+  long long stuck_events = 0;     // agents that reached W steps without progress
+  long long fallback_steps = 0;   // steps taken from the previous plan (generator failed or ran out of time)
+  long long stop_steps = 0;       // ... no fallback left: every agent braked (checked collision-free)
+  long long overrun_steps = 0;    // steps re-planned without a budget (no fallback left)
+  long long unreachable_tasks = 0;  // tasks outside the agent's component (agent parks)
+  long long tables_requested = 0, tables_ready = 0, tables_built_ahead = 0, tables_evicted = 0, tables_reused = 0;
+  std::size_t tables_peak_bytes = 0;
+};
+
+// Runs T steps from instance.starts (instance.goals are ignored). `tasks` are
+// task cells in file order. Same seed, same plan when the step budget never
+// binds (a budget that cuts a step short makes the plan timing-dependent).
+LifelongResult run(const Instance& instance, const std::vector<int>& tasks, const LifelongParams& params,
+                   std::uint64_t seed, const std::function<void(const StepInfo&)>& on_step = {});
+
+}  // namespace mawpf::lifelong

@@ -1,0 +1,184 @@
+#!/usr/bin/env python3
+"""Lifelong MAWPF benchmark (issue 14): runs a suite of `mawpf lifelong` runs into JSONL.
+
+  lifelong_bench.py run SUITE.toml -o OUT.jsonl [--mawpf PATH] [--maps-dir DIR] [--only EXP]
+  lifelong_bench.py report OUT.jsonl [--plot PNG]
+
+Each run: `mawpf gen` (starts; cached), `mawpf gen-tasks` (cached), `mawpf lifelong` (peak RSS
+measured with /usr/bin/time), then `mawpf validate --tasks`; a run whose result does not validate
+is recorded with valid=false. Re-running skips the runs already in OUT.
+"""
+import argparse
+import itertools
+import json
+import os
+import re
+import subprocess
+import sys
+import tomllib
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+KEYS = ["steps", "tasks_finished", "throughput", "agents_never_finished", "mean_step_ms", "max_step_ms",
+        "stuck_events", "fallback_steps", "overrun_steps", "unreachable_tasks", "tables_requested",
+        "tables_ready", "tables_built_ahead", "tables_evicted", "tables_peak_mb", "comp_time", "solved"]
+
+
+def expand(suite, only):
+    top = {k: v for k, v in suite.items() if k != "experiment"}
+    for exp in suite["experiment"]:
+        if only and exp["name"] not in only.split(","):
+            continue
+        e = {**top, **exp}
+        for m, n, v, r, f, s in itertools.product(e["maps"], e["agents"], e["vmax"], e["trot"], e["follower"],
+                                                  e["seeds"]):
+            yield {"experiment": e["name"], "map": m, "agents": n, "vmax": v, "trot": r, "follower": f, "seed": s,
+                   "steps": e["steps"], "step_time_ms": e["step_time_ms"],
+                   "tasks": max(e["tasks_min"], e["tasks_per_agent"] * n), "options": e.get("options", [])}
+
+
+def run_id(r):
+    return f"{r['map']}/N{r['agents']}/v{r['vmax']}t{r['trot']}{r['follower']}/s{r['seed']}/{' '.join(r['options'])}"
+
+
+def sh(cmd, **kw):
+    return subprocess.run(cmd, capture_output=True, text=True, **kw)
+
+
+def read_keys(path):
+    keys = {}
+    with open(path) as f:
+        for line in f:
+            if line.startswith("solution="):
+                break
+            k, _, v = line.rstrip("\n").partition("=")
+            keys[k] = v
+    return keys
+
+
+def one_run(r, args, work):
+    mp = os.path.join(args.maps_dir, r["map"] + ".map")
+    scen = os.path.join(work, f"{r['map']}-N{r['agents']}-s{r['seed']}.scen")
+    tasks = os.path.join(work, f"{r['map']}-T{r['tasks']}-s{r['seed']}.tasks")
+    if not os.path.exists(scen):
+        # starts do not depend on the model; optimal_length is for the default model
+        sh([args.mawpf, "gen", "-m", mp, "-N", str(r["agents"]), "--seed", str(r["seed"]), "-o", scen], check=True)
+    if not os.path.exists(tasks):
+        sh([args.mawpf, "gen-tasks", "-m", mp, "--count", str(r["tasks"]), "--seed", str(r["seed"]), "-o", tasks],
+           check=True)
+    out = os.path.join(work, "result.txt")
+    model = ["--vmax", str(r["vmax"]), "--trot", str(r["trot"]), "--follower", r["follower"]]
+    cmd = [args.mawpf, "lifelong", "-m", mp, "-i", scen, "-N", str(r["agents"]), "--tasks", tasks, "--steps",
+           str(r["steps"]), "--step-time", str(r["step_time_ms"]), "--seed", str(r["seed"]), "-o", out] + model
+    proc = sh(["/usr/bin/time", "-v"] + cmd + r["options"])
+    row = dict(r, id=run_id(r), exit=proc.returncode)
+    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr)
+    row["peak_rss_mb"] = int(rss.group(1)) // 1024 if rss else None
+    if proc.returncode not in (0, 1):
+        row["error"] = proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else "crash"
+        return row
+    keys = read_keys(out)
+    for k in KEYS:
+        if k in keys:
+            row[k] = float(keys[k]) if "." in keys[k] else int(keys[k])
+    check = sh([args.mawpf, "validate", "-m", mp, out, "-i", scen, "--tasks", tasks])
+    row["valid"] = check.returncode == 0
+    row["validate"] = check.stdout.strip()
+    return row
+
+
+def cmd_run(args):
+    with open(args.suite, "rb") as f:
+        suite = tomllib.load(f)
+    done = set()
+    if os.path.exists(args.output):
+        with open(args.output) as f:
+            done = {json.loads(line)["id"] for line in f if line.strip()}
+    work = os.path.join(os.path.dirname(os.path.abspath(args.output)), "lifelong-work")
+    os.makedirs(work, exist_ok=True)
+    runs = [r for r in expand(suite, args.only) if run_id(r) not in done]
+    for k, r in enumerate(runs):
+        row = one_run(r, args, work)
+        with open(args.output, "a") as f:
+            f.write(json.dumps(row) + "\n")
+        print(f"[{k + 1}/{len(runs)}] {row['id']}: throughput={row.get('throughput')} "
+              f"mean={row.get('mean_step_ms')} max={row.get('max_step_ms')} valid={row.get('valid')}",
+              file=sys.stderr, flush=True)
+
+
+def median(xs):
+    xs = sorted(xs)
+    return xs[len(xs) // 2] if len(xs) % 2 else (xs[len(xs) // 2 - 1] + xs[len(xs) // 2]) / 2
+
+
+def cmd_report(args):
+    rows = []
+    for path in args.results:
+        with open(path) as f:
+            rows += [json.loads(line) for line in f if line.strip()]
+    groups = {}
+    for r in rows:
+        key = (r["map"], r["vmax"], r["trot"], r["follower"], r["agents"])
+        groups.setdefault(key, []).append(r)
+    print("| map | Vmax | Trot | follower | agents | runs | valid | throughput (mean; min-max) | tasks finished "
+          "(mean) | step ms mean (median of runs) | step ms max (max of runs) | never finished (mean) | "
+          "stuck events (mean) | fallback steps | peak RSS MB |")
+    print("|" + "---|" * 15)
+    for key in sorted(groups):
+        g = groups[key]
+        ok = [r for r in g if "throughput" in r]
+        if not ok:
+            print(f"| {' | '.join(map(str, key))} | {len(g)} | 0 | {g[0].get('error', 'failed')} |" + " |" * 9)
+            continue
+        tp = [r["throughput"] for r in ok]
+        mean = lambda k: sum(r[k] for r in ok) / len(ok)  # noqa: E731
+        print(f"| {' | '.join(map(str, key))} | {len(g)} | {sum(bool(r.get('valid')) for r in g)} | "
+              f"{sum(tp) / len(tp):.3f}; {min(tp):.3f}-{max(tp):.3f} | {mean('tasks_finished'):.0f} | "
+              f"{median([r['mean_step_ms'] for r in ok]):.1f} | {max(r['max_step_ms'] for r in ok):.1f} | "
+              f"{mean('agents_never_finished'):.1f} | {mean('stuck_events'):.1f} | "
+              f"{sum(r['fallback_steps'] for r in ok)} | {max(r['peak_rss_mb'] or 0 for r in ok)} |")
+    if args.plot:
+        plot(groups, args.plot)
+
+
+def plot(groups, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for m in sorted({k[0] for k in groups}):
+        pts = sorted((k[4], [r["throughput"] for r in g if "throughput" in r]) for k, g in groups.items()
+                     if k[0] == m and k[1:4] == (2, 2, "forbid"))
+        pts = [(n, tp) for n, tp in pts if tp]
+        if not pts:
+            continue
+        ax.errorbar([n for n, _ in pts], [sum(tp) / len(tp) for _, tp in pts],
+                    yerr=[[sum(tp) / len(tp) - min(tp) for _, tp in pts], [max(tp) - sum(tp) / len(tp) for _, tp in pts]],
+                    marker="o", capsize=3, label=m)
+    ax.set_xscale("log")
+    ax.set_xlabel("agents")
+    ax.set_ylabel("throughput (tasks per step)")
+    ax.set_title("Lifelong MAWPF, PIBT L=6, Vmax=2 Trot=2 forbid, 1000 steps")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("suite")
+    r.add_argument("-o", "--output", required=True)
+    r.add_argument("--mawpf", default=os.path.join(ROOT, "build", "mawpf"))
+    r.add_argument("--maps-dir", default=os.path.normpath(os.path.join(ROOT, "..", "shared", "maps")))
+    r.add_argument("--only", help="comma-separated experiments of the suite to run")
+    q = sub.add_parser("report")
+    q.add_argument("results", nargs="+")
+    q.add_argument("--plot")
+    args = p.parse_args()
+    (cmd_run if args.cmd == "run" else cmd_report)(args)
+
+
+if __name__ == "__main__":
+    main()

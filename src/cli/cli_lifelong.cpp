@@ -1,0 +1,222 @@
+// `mawpf lifelong` and `mawpf gen-tasks` (SPEC 8).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/cli_common.hpp"
+#include "cli/cli_internal.hpp"
+#include "mawpf/io/result_io.hpp"
+#include "mawpf/io/scenario.hpp"
+#include "mawpf/io/tasks.hpp"
+#include "mawpf/solvers/lifelong.hpp"
+#include "mawpf/util/deadline.hpp"
+#include "mawpf/validate/lifelong_validator.hpp"
+
+namespace mawpf::cli {
+
+namespace {
+
+struct GenTasksFlags {
+  std::string map, output;
+  int count = 0;
+  std::uint64_t seed = 0;
+};
+
+int run_gen_tasks(const GenTasksFlags& f, Streams io) {
+  if (f.count < 1) throw UsageError("--count must be at least 1");
+  auto grid = load_shared_map(f.map);
+  write_text_file(f.output, format_tasks(*grid, generate_tasks(*grid, f.count, f.seed)));
+  io.out << "wrote " << f.count << " tasks to " << f.output << "\n";
+  return 0;
+}
+
+struct LifelongFlags {
+  std::string map, scen, tasks, output = "result.txt";
+  int agents = 0;
+  std::uint64_t seed = 0;
+  int verbosity = 0;
+  ModelFlags model;
+  lifelong::LifelongParams params;
+};
+
+// The one-line progress display: on a terminal it is redrawn in place (at
+// most 4 times a second, from 2 s on); with -v 1 and no terminal one line
+// every 10 s. Runs shorter than 2 s print nothing.
+class Progress {
+ public:
+  Progress(std::ostream& err, int verbosity, int steps)
+      : err_(err), tty_(isatty(STDERR_FILENO) == 1), on_(tty_ || verbosity >= 1), steps_(steps) {}
+  void update(const lifelong::StepInfo& s) {
+    if (!on_) return;
+    const double now = clock_.elapsed_ms();
+    if (now < 2000 || now - last_ < (tty_ ? 250 : 10000)) return;
+    last_ = now;
+    err_ << (tty_ ? "\r" : "") << line(s) << (tty_ ? "" : "\n") << std::flush;
+    drawn_ = tty_;
+  }
+  void finish() {
+    if (drawn_) err_ << "\n" << std::flush;
+  }
+
+ private:
+  std::string line(const lifelong::StepInfo& s) const {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "step %d/%d  finished %lld  throughput %.3f  step ms mean %.1f max %.1f",
+                  s.t, steps_, s.tasks_finished, static_cast<double>(s.tasks_finished) / s.t, s.mean_step_ms,
+                  s.max_step_ms);
+    return buffer;
+  }
+  std::ostream& err_;
+  bool tty_, on_, drawn_ = false;
+  int steps_;
+  Deadline clock_;
+  double last_ = -1e9;
+};
+
+std::string format_number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", x);
+  return buffer;
+}
+
+using Keys = std::vector<std::pair<std::string, std::string>>;
+
+Keys lifelong_keys(const LifelongFlags& f, const lifelong::LifelongResult& r) {
+  long long never = 0;
+  for (int k : r.finished_per_agent) never += k == 0 ? 1 : 0;
+  double sum = 0, max = 0;
+  for (double ms : r.step_ms) {
+    sum += ms;
+    max = std::max(max, ms);
+  }
+  double cpu_sum = 0, cpu_max = 0;
+  for (double ms : r.step_cpu_ms) {
+    cpu_sum += ms;
+    cpu_max = std::max(cpu_max, ms);
+  }
+  const int steps = static_cast<int>(r.plan.size()) - 1;
+  auto n = [](long long v) { return std::to_string(v); };
+  return {{"steps", n(steps)},
+          {"tasks_finished", n(r.tasks_finished)},
+          {"throughput", format_number(steps > 0 ? static_cast<double>(r.tasks_finished) / steps : 0)},
+          {"agents_never_finished", n(never)},
+          {"mean_step_ms", format_number(r.step_ms.empty() ? 0 : sum / r.step_ms.size())},
+          {"max_step_ms", format_number(max)},
+          {"mean_step_cpu_ms", format_number(r.step_cpu_ms.empty() ? 0 : cpu_sum / r.step_cpu_ms.size())},
+          {"max_step_cpu_ms", format_number(cpu_max)},
+          {"step_time", format_number(f.params.step_time_ms)},
+          {"horizon", n(f.params.pibt.horizon)},
+          {"stuck_window", n(f.params.stuck_window)},
+          {"stuck_events", n(r.stuck_events)},
+          {"unstick", n(f.params.unstick ? 1 : 0)},
+          {"fallback_steps", n(r.fallback_steps)},
+          {"stop_steps", n(r.stop_steps)},
+          {"overrun_steps", n(r.overrun_steps)},
+          {"unreachable_tasks", n(r.unreachable_tasks)},
+          {"tables_requested", n(r.tables_requested)},
+          {"tables_ready", n(r.tables_ready)},
+          {"tables_built_ahead", n(r.tables_built_ahead)},
+          {"tables_evicted", n(r.tables_evicted)},
+          {"tables_reused", n(r.tables_reused)},
+          {"tables_peak_mb", n(static_cast<long long>(r.tables_peak_bytes >> 20))},
+          {"seed", n(static_cast<long long>(f.seed))},
+          {"scen_file", f.scen},
+          {"tasks_file", f.tasks}};
+}
+
+void check_flags(const LifelongFlags& f) {
+  if (f.agents < 1) throw UsageError("-N must be at least 1");
+  if (f.params.steps < 1) throw UsageError("--steps must be at least 1");
+  if (!(f.params.step_time_ms > 0)) throw UsageError("--step-time must be positive");
+  if (f.params.stuck_window < 1) throw UsageError("--stuck-window must be at least 1");
+}
+
+int run_lifelong(const LifelongFlags& f, Streams io) {
+  check_flags(f);
+  const ModelParams params = f.model.to_params();
+  auto grid = load_shared_map(f.map);
+  Instance instance = build_instance(grid, load_scenario(f.scen), f.agents, params, f.seed);
+  instance.map_file = f.map;
+  const TaskList tasks = load_tasks(f.tasks, *grid);
+  const Deadline clock;
+  Progress progress(io.err, f.verbosity, f.params.steps);
+  lifelong::LifelongResult r = lifelong::run(instance, tasks.cells, f.params, f.seed,
+                                             [&](const lifelong::StepInfo& s) { progress.update(s); });
+  progress.finish();
+  const double comp_time_ms = clock.elapsed_ms();
+  // Safety net: the oracle replays the plan; an invalid one is never written as solved.
+  const LifelongReport check = validate_lifelong_plan(instance, r.plan, tasks.cells);
+  ResultFile file;
+  file.lifelong = true;
+  file.agents = instance.num_agents();
+  file.map_file = f.map;
+  file.solver = "pibt";
+  file.solved = r.completed && check.valid() && check.tasks_finished == r.tasks_finished;
+  file.comp_time_ms = comp_time_ms;
+  file.params = params;
+  file.starts = instance.starts;
+  Keys keys = lifelong_keys(f, r);
+  if (!check.valid()) {
+    io.err << "error: the lifelong plan is invalid: " << check.violation->message << "\n";
+    keys.push_back({"self_check", check.violation->message});
+  }
+  if (file.solved) file.plan = std::move(r.plan);
+  write_text_file(f.output, format_result(file, *grid, keys));
+  if (f.verbosity >= 1) {
+    io.out << "lifelong: steps=" << keys[0].second << " tasks_finished=" << r.tasks_finished
+           << " throughput=" << keys[2].second << " mean_step_ms=" << keys[4].second
+           << " max_step_ms=" << keys[5].second << " stuck_events=" << r.stuck_events << " -> " << f.output << "\n";
+  }
+  return file.solved ? 0 : 1;
+}
+
+}  // namespace
+
+Action add_gen_tasks(CLI::App& app) {
+  auto flags = std::make_shared<GenTasksFlags>();
+  app.add_option("-m,--map", flags->map, "MovingAI map file")->required();
+  app.add_option("--count", flags->count, "number of tasks")->required();
+  app.add_option("--seed", flags->seed, "random seed (same seed, same file)")->capture_default_str();
+  app.add_option("-o,--output", flags->output, "task file to write")->required();
+  return [flags](Streams io) { return run_gen_tasks(*flags, io); };
+}
+
+Action add_lifelong(CLI::App& app) {
+  auto flags = std::make_shared<LifelongFlags>();
+  LifelongFlags& f = *flags;
+  lifelong::LifelongParams& p = f.params;
+  app.add_option("-m,--map", f.map, "MovingAI map file")->required();
+  app.add_option("-i,--scen", f.scen, "scenario file: the starts (its goals are not used)")->required();
+  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+  app.add_option("--tasks", f.tasks, "task file (SPEC 8)")->required();
+  app.add_option("--steps", p.steps, "steps T of the run")->required();
+  app.add_option("-o,--output", f.output, "result file")->capture_default_str();
+  app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
+      ->capture_default_str();
+  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")->capture_default_str();
+  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")->capture_default_str();
+  app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"forbid", "allow"}));
+  app.add_option("--step-time", p.step_time_ms, "planning budget per step in milliseconds")->capture_default_str();
+  app.add_option("--horizon", p.pibt.horizon, "horizon L of PIBT for MAWPF")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 32));
+  app.add_option("--prefetch", p.prefetch, "upcoming tasks whose tables a second thread builds ahead (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1 << 20));
+  app.add_option("--table-cache-mb", p.table_cache_mb, "memory for idle goal tables (LRU)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1 << 20));
+  app.add_option("--stuck-window", p.stuck_window, "steps without progress that make an agent stuck")
+      ->capture_default_str();
+  app.add_flag("--no-unstick", [&p](std::int64_t) { p.unstick = false; }, "count stuck agents but do not boost them");
+  app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent; 1: summary and progress)")
+      ->capture_default_str();
+  return [flags](Streams io) { return run_lifelong(*flags, io); };
+}
+
+}  // namespace mawpf::cli

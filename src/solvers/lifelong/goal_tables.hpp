@@ -1,0 +1,86 @@
+#pragma once
+// Distance tables to lifelong task cells (SPEC 8: a task is a cell, reached
+// at rest with any heading), one per cell, shared by every agent heading
+// there, kept in an LRU cache of bounded size. Tables of upcoming tasks can
+// be built ahead on a worker thread, so that a new task rarely costs its
+// backward search inside a planning step.
+//
+// Threads: every method is called by the planning thread. The worker only
+// builds fresh tables from the (read-only) motion model and hands each one
+// over, complete, through a mutex-guarded list; it never touches a table
+// the planner can see.
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <thread>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "mawpf/search/distance_table.hpp"
+
+namespace mawpf::lifelong {
+
+struct GoalTableStats {
+  long long requests = 0;    // get() calls
+  long long ready = 0;       // ... answered with a table built ahead by the worker
+  long long cached = 0;      // ... answered with a table the planner had used before
+  long long built_ahead = 0; // tables the worker finished
+  long long evicted = 0;     // idle tables dropped by the LRU bound
+  long long reused = 0;      // new tables made in the memory of evicted ones
+  std::size_t peak_bytes = 0;
+};
+
+class GoalTables {
+ public:
+  // `model` is not owned and must outlive this object. Idle tables (no agent
+  // heading to the cell) are kept while their total stays within
+  // `idle_budget_bytes`; tables in use are never dropped. `worker` starts the
+  // build-ahead thread.
+  GoalTables(const MotionModel& model, std::size_t idle_budget_bytes, bool worker);
+  ~GoalTables();
+  GoalTables(const GoalTables&) = delete;
+  GoalTables& operator=(const GoalTables&) = delete;
+
+  // The table to `cell`: the cached one, else a new lazily expanded table.
+  std::shared_ptr<DistanceTable> get(int cell);
+  // Replaces the worker's queue by `cells` (soonest first), minus cells that
+  // are cached or being built. No effect without a worker.
+  void prefetch(std::span<const int> cells);
+  // Drops least recently used idle tables beyond the budget.
+  void trim();
+  const GoalTableStats& stats() const { return stats_; }
+
+ private:
+  struct Entry {
+    std::shared_ptr<DistanceTable> table;
+    std::list<int>::iterator lru;  // position in lru_ (front: most recent)
+    bool from_worker = false;
+  };
+  void collect_built();
+  void insert(int cell, std::shared_ptr<DistanceTable> table, bool from_worker);
+  void work(std::stop_token stop);
+
+  const MotionModel* model_;
+  std::size_t idle_budget_;
+  GoalTableStats stats_;
+  std::unordered_map<int, Entry> entries_;
+  std::list<int> lru_;
+  // Evicted tables kept for reuse by the next new cell: refilling warm memory
+  // costs a fraction of fresh pages (page faults dominated on the benchmark VM).
+  std::vector<std::shared_ptr<DistanceTable>> spare_;
+
+  // Shared with the worker (guarded by mutex_).
+  std::mutex mutex_;
+  std::condition_variable_any wake_;
+  std::deque<int> pending_;
+  std::unordered_set<int> building_;  // pending or in progress
+  std::vector<std::pair<int, std::shared_ptr<DistanceTable>>> built_;
+  std::jthread worker_;  // last member: joined before the state above is destroyed
+};
+
+}  // namespace mawpf::lifelong
