@@ -18,7 +18,7 @@ import sys
 import tomllib
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-KEYS = ["steps", "tasks_finished", "throughput", "agents_never_finished", "mean_step_ms", "max_step_ms",
+KEYS = ["steps", "tasks_finished", "throughput", "agents_never_finished", "mean_step_ms", "max_step_ms", "mean_step_cpu_ms", "max_step_cpu_ms", "stop_steps", "tables_reused",
         "stuck_events", "fallback_steps", "overrun_steps", "unreachable_tasks", "tables_requested",
         "tables_ready", "tables_built_ahead", "tables_evicted", "tables_peak_mb", "comp_time", "solved"]
 
@@ -65,7 +65,7 @@ def one_run(r, args, work):
     if not os.path.exists(tasks):
         sh([args.mawpf, "gen-tasks", "-m", mp, "--count", str(r["tasks"]), "--seed", str(r["seed"]), "-o", tasks],
            check=True)
-    out = os.path.join(work, "result.txt")
+    out = os.path.join(work, re.sub(r"[^A-Za-z0-9.-]+", "_", run_id(r)) + ".result")
     model = ["--vmax", str(r["vmax"]), "--trot", str(r["trot"]), "--follower", r["follower"]]
     cmd = [args.mawpf, "lifelong", "-m", mp, "-i", scen, "-N", str(r["agents"]), "--tasks", tasks, "--steps",
            str(r["steps"]), "--step-time", str(r["step_time_ms"]), "--seed", str(r["seed"]), "-o", out] + model
@@ -83,6 +83,7 @@ def one_run(r, args, work):
     check = sh([args.mawpf, "validate", "-m", mp, out, "-i", scen, "--tasks", tasks])
     row["valid"] = check.returncode == 0
     row["validate"] = check.stdout.strip()
+    os.remove(out)  # plans are large (10 MB at 1,000 agents); the row keeps every figure
     return row
 
 

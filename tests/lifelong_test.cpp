@@ -130,6 +130,21 @@ TEST(LifelongPlanner, FollowerAllowAndVmax1Trot1AreValid) {
   }
 }
 
+TEST(LifelongPlanner, ABudgetThatBindsFallsBackAndStaysValid) {
+  auto grid = testing::shared_map("random-32-32-20");
+  const Instance instance = generate_instance(grid, 80, model(2, 2), 4);
+  const std::vector<int> tasks = tasks_for(*grid, 2000, 4);
+  lifelong::LifelongParams params;
+  params.steps = 120;
+  params.step_time_ms = 1e-3;  // expires at the generator's first deadline check
+  const lifelong::LifelongResult r = lifelong::run(instance, tasks, params, 2);
+  ASSERT_TRUE(r.completed);
+  EXPECT_GT(r.fallback_steps + r.stop_steps, 0);
+  const LifelongReport report = validate_lifelong_plan(instance, r.plan, tasks);
+  ASSERT_TRUE(report.valid()) << report.violation->message;
+  EXPECT_EQ(report.tasks_finished, r.tasks_finished);
+}
+
 class LifelongCli : public ::testing::Test {
  protected:
   testing::TempDir dir;

@@ -36,6 +36,31 @@
   const goals = data.goals.map(unpack), starts = data.starts.map(unpack);
   data.states = null;  // the typed arrays hold it now
 
+  // Lifelong results (SPEC 8): each agent's task over time, from the first
+  // task and the finishes the validator recomputed (mawpf view --tasks).
+  const LL = data.lifelong && data.lifelong.has_tasks ? data.lifelong : null;
+  const taskLog = [];  // per agent: [{t, cell}] in time order; cell null = idle
+  const finishedBy = new Int32Array(STEPS);  // tasks finished at or before t
+  if (LL) {
+    for (let i = 0; i < N; ++i) taskLog.push([{ t: 0, cell: LL.first[i] }]);
+    for (const [t, i, cell] of LL.finishes) {
+      taskLog[i].push({ t, cell });
+      if (t < STEPS) finishedBy[t] += 1;
+    }
+    for (let t = 1; t < STEPS; ++t) finishedBy[t] += finishedBy[t - 1];
+  }
+  // Index into taskLog[i] of the task agent i holds at t.
+  function taskIndex(t, i) {
+    const log = taskLog[i];
+    let k = 0;
+    while (k + 1 < log.length && log[k + 1].t <= t) ++k;
+    return k;
+  }
+  function taskAt(t, i) {
+    const cell = taskLog[i][taskIndex(t, i)].cell;
+    return cell ? { x: cell[0], y: cell[1], h: NH, v: 0 } : null;
+  }
+
   const degrees = (h) => (h >= NH ? 0 : (h * 90) / TROT);
   function fmtDeg(h) {
     if (h >= NH) return '?';
@@ -119,7 +144,7 @@
     c.imageSmoothingEnabled = s < MAP_PX;  // crisp cells when zoomed in
     c.drawImage(mapCanvas, view.ox, view.oy, W * s, H * s);
     if (s >= 9) drawGridLines(c);
-    if (state.showGoals) {
+    if (state.showGoals && !LL) {
       for (let i = 0; i < N; ++i) drawGoal(c, i, false);
     }
     state.layerDirty = false;
@@ -146,8 +171,9 @@
 
   // Goal: a ring in the agent's colour with a tick towards the goal heading.
   // The cell's centre stays uncovered (the browser test relies on it).
-  function drawGoal(c, i, emphasis) {
-    const g = goals[i], s = view.scale;
+  // Lifelong tasks (any heading) have h = NH: a ring without a tick.
+  function drawGoal(c, i, emphasis, g = goals[i]) {
+    const s = view.scale;
     if (!g || (s < 3 && !emphasis)) return;
     const cx = view.ox + (g.x + 0.5) * s, cy = view.oy + (g.y + 0.5) * s;
     if (cx < -s || cy < -s || cx > cssW + s || cy > cssH + s) return;
@@ -156,8 +182,10 @@
     c.lineWidth = Math.max(1, (emphasis ? 0.14 : 0.09) * s);
     c.beginPath();
     c.arc(cx, cy, r, 0, 2 * Math.PI);
-    c.moveTo(cx + Math.cos(a) * 0.12 * s, cy - Math.sin(a) * 0.12 * s);
-    c.lineTo(cx + Math.cos(a) * r, cy - Math.sin(a) * r);
+    if (g.h < NH) {
+      c.moveTo(cx + Math.cos(a) * 0.12 * s, cy - Math.sin(a) * 0.12 * s);
+      c.lineTo(cx + Math.cos(a) * r, cy - Math.sin(a) * r);
+    }
     c.stroke();
   }
 
@@ -270,7 +298,7 @@
     }
     c.stroke();
     c.restore();
-    drawGoal(c, i, true);
+    drawGoal(c, i, true, LL ? taskAt(t, i) : goals[i]);
     ring(c, cx, cy, 0.62 * s, COLORS.outline, Math.max(2, 0.08 * s));
   }
 
@@ -305,6 +333,9 @@
     ctx.drawImage(layer, 0, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const t = computePoses(state.tau);
+    if (LL && state.showGoals) {
+      for (let i = 0; i < N; ++i) drawGoal(ctx, i, false, taskAt(t, i));
+    }
     if (state.showSwept) drawSwept(ctx, t);
     drawAgents(ctx, t);
     drawSelection(ctx, t);
@@ -329,8 +360,9 @@
 
   function updateTimeDisplay(t) {
     shownStep = t;
-    timeLabel.textContent = `t = ${t} / ${LAST}`;
+    timeLabel.textContent = `t = ${t} / ${LAST}` + (LL ? ` \u00b7 finished ${finishedBy[t]}` : '');
     timeLabel.dataset.step = String(t);
+    if (LL) timeLabel.dataset.finished = String(finishedBy[t]);
     if (state.selected >= 0) showInfo(state.selected, t);
   }
 
@@ -346,9 +378,13 @@
       ['state', `${fmtState(stateAt(t, i))} at t=${t}`],
       ['next', t < LAST ? fmtState(stateAt(t + 1, i)) : '(plan ends)'],
       ['start', fmtState(starts[i])],
-      ['goal', fmtState(goals[i])],
-      ['cost so far', `${costSoFar(i, t)} (${final})`],
     ];
+    if (LL) {
+      const task = taskAt(t, i), done = taskIndex(t, i);
+      rows.push(['task', task ? `(${task.x},${task.y})` : 'none (idle)'], ['finished', `${done} by t=${t}`]);
+    } else {
+      rows.push(['goal', fmtState(goals[i])], ['cost so far', `${costSoFar(i, t)} (${final})`]);
+    }
     info.innerHTML = '';
     const h = document.createElement('h3');
     const sw = document.createElement('span');
@@ -368,7 +404,12 @@
     $('title').textContent = data.title || 'mawpf plan';
     document.title = `${data.title || 'plan'} - mawpf viewer`;
     const parts = [`${N} agents`, `${W}x${H} map`, `solver ${data.solver}`];
-    if (data.has_plan) parts.push(`SoC ${data.soc} (LB ${data.soc_lb})`, `makespan ${data.makespan}`);
+    if (data.lifelong) {
+      parts.push(`lifelong: ${data.lifelong.tasks_finished} tasks finished in ${LAST} steps ` +
+        `(throughput ${data.lifelong.throughput})`);
+    } else if (data.has_plan) {
+      parts.push(`SoC ${data.soc} (LB ${data.soc_lb})`, `makespan ${data.makespan}`);
+    }
     parts.push(`Vmax ${VMAX}, Trot ${TROT}, follower ${data.follower}`);
     $('summary').textContent = parts.join(' \u00b7 ');
     const verdict = $('verdict');
@@ -458,8 +499,14 @@
     const tip = $('tooltip');
     if (i < 0) { tip.hidden = true; return; }
     const t = shownStep;
-    tip.textContent = `agent ${i} \u00b7 ${fmtState(stateAt(t, i))} \u00b7 goal ${fmtState(goals[i])}` +
-      ` \u00b7 cost so far ${costSoFar(i, t)}`;
+    if (LL) {
+      const task = taskAt(t, i);
+      tip.textContent = `agent ${i} \u00b7 ${fmtState(stateAt(t, i))} \u00b7 task ` +
+        (task ? `(${task.x},${task.y})` : 'none') + ` \u00b7 finished ${taskIndex(t, i)}`;
+    } else {
+      tip.textContent = `agent ${i} \u00b7 ${fmtState(stateAt(t, i))} \u00b7 goal ${fmtState(goals[i])}` +
+        ` \u00b7 cost so far ${costSoFar(i, t)}`;
+    }
     tip.style.left = `${mx + 14}px`; tip.style.top = `${my + 12}px`;
     tip.hidden = false;
   }
@@ -576,6 +623,8 @@
     pixel: (x, y) => Array.from(ctx.getImageData(Math.floor(x * dpr), Math.floor(y * dpr), 1, 1).data),
     agentColor: (i) => RGB[i].slice(),
     ringRadius: () => violationRing(),  // radius of the red ring around a violation's agents
+    goalRadius: () => 0.3 * view.scale,  // radius of a goal (or lifelong task) ring
+    lifelong: !!LL,
     zoom: (factor) => { zoomAt(cssW / 2, cssH / 2, factor); render(); },
     centerOn: (x, y) => {
       view.ox = cssW / 2 - (x + 0.5) * view.scale; view.oy = cssH / 2 - (y + 0.5) * view.scale;

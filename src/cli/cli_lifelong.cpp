@@ -147,6 +147,10 @@ int run_lifelong(const LifelongFlags& f, Streams io) {
                                              [&](const lifelong::StepInfo& s) { progress.update(s); });
   progress.finish();
   const double comp_time_ms = clock.elapsed_ms();
+  if (!r.completed) {
+    io.err << "error: stopped after " << r.plan.size() - 1 << " of " << f.params.steps
+           << " steps: no collision-free next step was found\n";
+  }
   // Safety net: the oracle replays the plan; an invalid one is never written as solved.
   const LifelongReport check = validate_lifelong_plan(instance, r.plan, tasks.cells);
   ResultFile file;
@@ -211,6 +215,9 @@ Action add_lifelong(CLI::App& app) {
   app.add_option("--table-cache-mb", p.table_cache_mb, "memory for idle goal tables (LRU)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1 << 20));
+  app.add_option("--max-fallback", p.max_fallback, "steps in a row taken from the last plan when over budget")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 31));
   app.add_option("--stuck-window", p.stuck_window, "steps without progress that make an agent stuck")
       ->capture_default_str();
   app.add_flag("--no-unstick", [&p](std::int64_t) { p.unstick = false; }, "count stuck agents but do not boost them");

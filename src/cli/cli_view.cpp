@@ -10,6 +10,8 @@
 #include "mawpf/model/instance.hpp"
 #include "mawpf/io/plan_export.hpp"
 #include "mawpf/io/result_io.hpp"
+#include "mawpf/io/tasks.hpp"
+#include "mawpf/validate/lifelong_validator.hpp"
 #include "mawpf/validate/validator.hpp"
 
 namespace mawpf::cli {
@@ -17,21 +19,44 @@ namespace mawpf::cli {
 namespace {
 
 struct ViewFlags {
-  std::string map, result, output = "plan.html", title;
+  std::string map, result, output = "plan.html", title, tasks;
 };
+
+// A lifelong result: the steps checked; with --tasks also the finishes,
+// and each agent's task over time for the page.
+ValidationReport check_lifelong(const ViewFlags& f, const Instance& instance, const ResultFile& result,
+                                LifelongView& view) {
+  if (f.tasks.empty()) return validate_steps(instance, result.plan);
+  const TaskList tasks = load_tasks(f.tasks, *instance.grid);
+  const LifelongReport report = validate_lifelong_result(instance, result, tasks.cells);
+  const auto n = static_cast<std::size_t>(instance.num_agents());
+  for (std::size_t i = 0; i < n; ++i) view.first_task_cell.push_back(i < tasks.cells.size() ? tasks.cells[i] : -1);
+  for (std::size_t k = 0; k < report.finish_times.size(); ++k) {
+    const int next = report.next_tasks[k];
+    view.finishes.push_back({report.finish_times[k], report.finish_agents[k], next < 0 ? -1 : tasks.cells[next]});
+  }
+  ValidationReport out;
+  out.violation = report.violation;
+  return out;
+}
 
 int run_view(const ViewFlags& f, Streams io) {
   auto grid = load_shared_map(f.map);
   const ResultFile result = load_result(f.result, *grid);
+  if (!f.tasks.empty() && !result.lifelong) throw UsageError("--tasks applies to lifelong results only");
   // The page opens for any readable result; the validator's first violation
   // (judged against the result's own starts and goals) is shown on it.
-  const Instance instance = make_instance(grid, result.params, result.starts, result.goals);
-  const ValidationReport report = validate_result(instance, result);
+  const Instance instance =
+      make_instance(grid, result.params, result.starts, result.lifelong ? result.starts : result.goals);
+  LifelongView lifelong;
+  const ValidationReport report =
+      result.lifelong ? check_lifelong(f, instance, result, lifelong) : validate_result(instance, result);
+  const LifelongView* shown = result.lifelong && !f.tasks.empty() ? &lifelong : nullptr;
   const std::string title = f.title.empty()
                                 ? std::filesystem::path(f.result).filename().string() + " on " +
                                       std::filesystem::path(result.map_file).filename().string()
                                 : f.title;
-  write_text_file(f.output, render_viewer_html(result, *grid, report.violation, title));
+  write_text_file(f.output, render_viewer_html(result, *grid, report.violation, title, shown));
   io.out << "wrote " << f.output << ": " << result.agents << " agents, "
          << (result.plan.empty() ? std::string("no plan")
                                  : std::to_string(result.plan.size()) + " configurations")
@@ -71,6 +96,7 @@ Action add_view(CLI::App& app) {
   app.add_option("result", flags->result, "result file")->required();
   app.add_option("-o,--output", flags->output, "HTML page to write")->capture_default_str();
   app.add_option("--title", flags->title, "page title (default: result file and map names)");
+  app.add_option("--tasks", flags->tasks, "task file of a lifelong result: show each agent's task");
   return [flags](Streams io) { return run_view(*flags, io); };
 }
 

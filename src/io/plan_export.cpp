@@ -212,8 +212,33 @@ void fill(std::string& page, std::string_view marker, std::string_view text) {
 
 }  // namespace
 
+namespace {
+
+// Cells as [x, y] (null for none) so that the page needs no cell arithmetic.
+json cell_json(int cell, const Grid& grid) {
+  if (cell < 0) return nullptr;
+  return json::array({grid.x(cell), grid.y(cell)});
+}
+
+json lifelong_json(const ResultFile& r, const Grid& grid, const LifelongView* view) {
+  if (!r.lifelong) return nullptr;
+  json doc = {{"tasks_finished", key_or_empty(r, "tasks_finished")},
+              {"throughput", key_or_empty(r, "throughput")},
+              {"has_tasks", view != nullptr}};
+  if (!view) return doc;
+  json first = json::array(), finishes = json::array();
+  for (int c : view->first_task_cell) first.push_back(cell_json(c, grid));
+  for (const auto& f : view->finishes) finishes.push_back({f.t, f.agent, cell_json(f.next_cell, grid)});
+  doc["first"] = std::move(first);
+  doc["finishes"] = std::move(finishes);
+  return doc;
+}
+
+}  // namespace
+
 std::string viewer_data_json(const ResultFile& r, const Grid& grid,
-                             const std::optional<Violation>& violation, const std::string& title) {
+                             const std::optional<Violation>& violation, const std::string& title,
+                             const LifelongView* lifelong) {
   const StatePacker packer(r.params);
   // Without a plan the page shows the start configuration as its only step.
   json states = json::array();
@@ -244,17 +269,18 @@ std::string viewer_data_json(const ResultFile& r, const Grid& grid,
               {"goals", packer.pack_all(r.goals)},
               {"costs", agent_costs(r)},
               {"states", std::move(states)},
-              {"violation", violation_json(violation, grid)}};
+              {"violation", violation_json(violation, grid)},
+              {"lifelong", lifelong_json(r, grid, lifelong)}};
   return dump(doc);
 }
 
 std::string render_viewer_html(const ResultFile& r, const Grid& grid,
                                const std::optional<Violation>& violation,
-                               const std::string& title) {
+                               const std::string& title, const LifelongView* lifelong) {
   // '<' only occurs inside JSON strings, where \u003c means the same: the
   // data can then never close its <script> element.
   std::string data;
-  for (char c : viewer_data_json(r, grid, violation, title)) {
+  for (char c : viewer_data_json(r, grid, violation, title, lifelong)) {
     if (c == '<') {
       data += "\\u003c";
     } else {

@@ -33,7 +33,9 @@ void replay_finishes(const std::vector<Config>& plan, const std::vector<int>& ce
       ++report.tasks_finished;
       ++report.finished_per_agent[i];
       report.finish_times.push_back(static_cast<int>(t));
+      report.finish_agents.push_back(static_cast<int>(i));
       task[i] = next < cells.size() ? static_cast<long long>(next++) : -1;
+      report.next_tasks.push_back(static_cast<int>(task[i]));
     }
   }
 }

@@ -84,9 +84,9 @@ let context, page, map, resultFile, plan;
 const pageErrors = [];
 const requests = [];
 
-async function open(result, name) {
+async function open(result, name, extra = []) {
   const html = file(name);
-  mawpf(['view', '-m', map, result, '-o', html]);
+  mawpf(['view', '-m', map, result, '-o', html, ...extra]);
   await page.goto(pathToFileURL(html).href);
   await page.waitForFunction(() => window.mawpfViewer !== undefined);
   await page.evaluate(() => window.mawpfViewer.pause());
@@ -237,5 +237,74 @@ test('an unsolved result shows starts, goals and a notice', async () => {
     plan.starts.length);
   const px = await pixelsAt(plan.starts.map((s) => [s.x, s.y]));
   px.forEach((p, i) => assert.ok(close(p, colors[i], 3), `agent ${i} at its start: ${p}`));
+  assert.deepEqual(pageErrors, []);
+});
+
+// SPEC 8 replayed here on its own: task k to agent k at t = 0; at each t >= 1
+// agents (index order) at rest on their task's cell finish and take the next.
+function replayTasks(p, cells) {
+  const n = p[0].length;
+  let next = Math.min(n, cells.length);
+  const task = [...Array(n).keys()].map((i) => (i < cells.length ? i : -1));
+  const taskAt = [task.slice()], finished = [0];
+  for (let t = 1; t < p.length; ++t) {
+    let done = finished[t - 1];
+    for (let i = 0; i < n; ++i) {
+      const s = p[t][i], k = task[i];
+      if (k < 0 || s.v !== 0 || s.x !== cells[k][0] || s.y !== cells[k][1]) continue;
+      done += 1;
+      task[i] = next < cells.length ? next++ : -1;
+    }
+    taskAt.push(task.slice());
+    finished.push(done);
+  }
+  return { taskAt, finished };
+}
+
+test('a lifelong result shows each agent\'s task and the finished counter', async () => {
+  const scen = file('ll.scen'), tasks = file('ll.tasks'), result = file('ll.txt');
+  mawpf(['gen', '-m', map, '-N', '6', '--seed', '3', '-o', scen]);
+  mawpf(['gen-tasks', '-m', map, '--count', '40', '--seed', '3', '-o', tasks]);
+  mawpf(['lifelong', '-m', map, '-i', scen, '-N', '6', '--tasks', tasks, '--steps', '60', '-o', result]);
+  mawpf(['validate', '-m', map, result, '-i', scen, '--tasks', tasks]);
+  const ll = readPlan(fs.readFileSync(result, 'utf8'));
+  const cells = fs.readFileSync(tasks, 'utf8').split('\n').slice(1).filter((l) => l.trim())
+    .map((l) => l.trim().split(/\s+/).map(Number));
+  const expected = replayTasks(ll.plan, cells);
+  const last = ll.plan.length - 1;
+  assert.equal(expected.finished[last], Number(ll.keys.tasks_finished));
+  assert.ok(expected.finished[last] > 0, 'some task was finished in 60 steps');
+
+  await open(result, 'll.html', ['--tasks', tasks]);
+  assert.equal(await page.evaluate(() => window.mawpfViewer.lifelong), true);
+  assert.match(await page.locator('#summary').textContent(), new RegExp(`${ll.keys.tasks_finished} tasks finished`));
+  const colors = await page.evaluate(() => [...Array(6).keys()].map((i) => window.mawpfViewer.agentColor(i)));
+  let rings = 0;
+  for (let t = 0; t <= last; t += 5) {
+    await page.evaluate((u) => window.mawpfViewer.seek(u), t);
+    assert.equal(await timeLabelStep(), t);
+    const label = page.locator('#time-label');
+    assert.equal(Number(await label.getAttribute('data-finished')), expected.finished[t], `finished by t=${t}`);
+    assert.match(await label.textContent(), new RegExp(`finished ${expected.finished[t]}$`));
+    // Each agent's task ring, in its colour, where no agent stands.
+    const occupied = new Set(ll.plan[t].map((s) => `${s.x},${s.y}`));
+    for (let i = 0; i < 6; ++i) {
+      const k = expected.taskAt[t][i];
+      if (k < 0 || occupied.has(cells[k].join(','))) continue;
+      const held = expected.taskAt[t].filter((j) => j >= 0 && cells[j].join(',') === cells[k].join(','));
+      if (held.length > 1) continue;  // two rings on one cell: the later one is on top
+      const px = await page.evaluate(([x, y]) => {
+        const v = window.mawpfViewer, p = v.cellCenter(x, y), r = v.goalRadius();
+        return v.pixel(p.x + r, p.y);
+      }, cells[k]);
+      assert.ok(close(px, colors[i], 40), `t=${t}: agent ${i}'s task ring at ${cells[k]}: ${px} vs ${colors[i]}`);
+      rings += 1;
+    }
+  }
+  assert.ok(rings > 10, `task rings checked: ${rings}`);
+  // Without --tasks the page still opens (steps checked, no task rings).
+  await open(result, 'll-plain.html');
+  assert.equal(await page.evaluate(() => window.mawpfViewer.lifelong), false);
+  assert.equal(await page.locator('#violation').isHidden(), true);
   assert.deepEqual(pageErrors, []);
 });

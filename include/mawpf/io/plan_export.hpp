@@ -32,14 +32,26 @@ std::string export_plan_json(const ResultFile& result, const Grid& grid);
 std::string export_mapf_visualizer(const ResultFile& result, const Grid& grid,
                                    const std::string& source, bool orientation = true);
 
+// What the viewer shows of a lifelong run (SPEC 8), recomputed by the
+// validator: each agent's first task and every finish with the task it got.
+struct LifelongView {
+  std::vector<int> first_task_cell;  // per agent, -1: idle from the start
+  struct Finish {
+    int t, agent, next_cell;  // next_cell -1: the file ran out
+  };
+  std::vector<Finish> finishes;  // in time order
+};
+
 // The compact data the viewer page embeds (docs/viewer.md, "Embedded data").
 std::string viewer_data_json(const ResultFile& result, const Grid& grid,
-                             const std::optional<Violation>& violation, const std::string& title);
+                             const std::optional<Violation>& violation, const std::string& title,
+                             const LifelongView* lifelong = nullptr);
 
 // One self-contained HTML page: the viewer's HTML, CSS and JS (embedded in
 // the binary at build time) with the plan data inlined.
 std::string render_viewer_html(const ResultFile& result, const Grid& grid,
-                               const std::optional<Violation>& violation, const std::string& title);
+                               const std::optional<Violation>& violation, const std::string& title,
+                               const LifelongView* lifelong = nullptr);
 
 // The viewer sources (viewer/*), embedded by the build (viewer/embed.cmake).
 namespace viewer_assets {

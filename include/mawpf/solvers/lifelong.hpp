@@ -20,6 +20,7 @@ struct LifelongParams {
   int table_cache_mb = 512;     // idle goal tables kept (LRU); tables in use are extra
   int stuck_window = 100;       // W: steps without a new best distance that make an agent stuck
   bool unstick = true;          // priority boost for stuck agents (docs/decisions.md)
+  int max_fallback = 1;         // steps in a row taken from the last plan when a step runs out of budget
   PibtParams pibt;
 };
 
@@ -42,7 +43,7 @@ struct LifelongResult {
   long long stuck_events = 0;     // agents that reached W steps without progress
   long long fallback_steps = 0;   // steps taken from the previous plan (generator failed or ran out of time)
   long long stop_steps = 0;       // ... no fallback left: every agent braked (checked collision-free)
-  long long overrun_steps = 0;    // steps re-planned without a budget (no fallback left)
+  long long overrun_steps = 0;    // ... braking not free either: re-planned without a budget
   long long unreachable_tasks = 0;  // tasks outside the agent's component (agent parks)
   long long tables_requested = 0, tables_ready = 0, tables_built_ahead = 0, tables_evicted = 0, tables_reused = 0;
   std::size_t tables_peak_bytes = 0;

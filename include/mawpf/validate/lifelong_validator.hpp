@@ -16,6 +16,8 @@ struct LifelongReport {
   int steps_count = 0;              // T = configurations - 1
   std::vector<int> finished_per_agent;
   std::vector<int> finish_times;    // t of every finish, in order (index order within a t)
+  std::vector<int> finish_agents;   // the agent of every finish, same order
+  std::vector<int> next_tasks;      // the task it got then (index in the file), -1: none left
   bool valid() const { return !violation.has_value(); }
 };
 

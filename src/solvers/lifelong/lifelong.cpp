@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <numeric>
+#include <random>
 
 #include "mawpf/util/deadline.hpp"
 #include "solvers/lifelong/goal_tables.hpp"
@@ -26,6 +27,9 @@ double thread_cpu_ms() {
 
 // Tie-breaker in [0, 1) from the distance to the new goal: among agents
 // with the same integer priority the farther one goes first (as in PIBT).
+// Random priority orders tried when the generator fails without a budget.
+constexpr int kShuffledRetries = 8;
+
 double tie_breaker(int d) { return static_cast<double>(std::min(d, 0xFFFE)) / 65536.0; }
 
 Instance planning_instance(const Instance& instance) {
@@ -46,6 +50,7 @@ class Planner {
                 params.prefetch > 0),
         assign_(n_, tasks),
         generator_(instance_, dist_, params.pibt, seed),
+        rng_(seed ^ 0x5bd1e995ULL),
         priority_(n_, 0.0),
         best_(n_, 0),
         since_(n_, 0) {}
@@ -57,6 +62,7 @@ class Planner {
   void arrivals(const Config& q);
   void watch_progress(const Config& q);
   bool plan_step(const Config& from, const Deadline& deadline, Config& next);
+  void keep_as_fallback();
   std::vector<int> order() const;
 
   LifelongParams params_;
@@ -66,6 +72,7 @@ class Planner {
   GoalTables tables_;
   TaskAssignment assign_;
   pibt::Generator generator_;
+  std::mt19937_64 rng_;  // the retry orders
   std::vector<double> priority_;
   std::vector<int> best_;   // best distance to the current goal since it was assigned
   std::vector<int> since_;  // steps since best_ last improved
@@ -139,8 +146,7 @@ bool Planner::plan_step(const Config& from, const Deadline& deadline, Config& ne
   const std::vector<int> agents = order();
   if (generator_.generate(from, agents, {}, out_, deadline)) {
     next = out_[0];
-    fallback_.swap(out_);
-    fallback_next_ = 1;
+    keep_as_fallback();
     return true;
   }
   if (fallback_next_ < fallback_.size()) {
@@ -157,12 +163,30 @@ bool Planner::plan_step(const Config& from, const Deadline& deadline, Config& ne
     ++result_.stop_steps;
     return true;
   }
+  // Last resort, without a budget: the priority order, then random orders
+  // (a failure means some agent found no free path under the reservations of
+  // those before it, which another order can avoid).
   ++result_.overrun_steps;
-  if (!generator_.generate(from, agents, {}, out_, Deadline())) return false;
-  next = out_[0];
+  std::vector<int> shuffled = agents;
+  for (int attempt = 0; attempt <= kShuffledRetries; ++attempt) {
+    if (attempt > 0) std::shuffle(shuffled.begin(), shuffled.end(), rng_);
+    if (!generator_.generate(from, shuffled, {}, out_, Deadline())) continue;
+    next = out_[0];
+    keep_as_fallback();
+    return true;
+  }
+  return false;
+}
+
+// The plan just made becomes the fallback chain. Only its first
+// `max_fallback` configurations after Q_1 are ever used: from deeper in the
+// chain the agents' stop paths collide more and more often, and from the
+// chain's end a generator run (with any priority order) failed in most tests.
+void Planner::keep_as_fallback() {
   fallback_.swap(out_);
   fallback_next_ = 1;
-  return true;
+  const std::size_t keep = static_cast<std::size_t>(std::max(params_.max_fallback, 0)) + 1;
+  if (fallback_.size() > keep) fallback_.resize(keep);
 }
 
 LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step) {
