@@ -63,7 +63,7 @@ function readPlan(text) {
       if (line.startsWith('solution=')) inPlan = true;
     }
   }
-  return { keys, plan, starts: parse(keys.starts), goals: parse(keys.goals) };
+  return { keys, plan, starts: parse(keys.starts), goals: keys.goals ? parse(keys.goals) : [] };
 }
 
 // Solves the test instance; tries a few seeds so that a change in pp's
