@@ -48,8 +48,13 @@ struct LifelongFlags {
 class Progress {
  public:
   Progress(std::ostream& err, int verbosity, int steps)
-      : err_(err), tty_(isatty(STDERR_FILENO) == 1), on_(tty_ || verbosity >= 1), steps_(steps) {}
+      : err_(err), tty_(isatty(STDERR_FILENO) == 1), on_(tty_ || verbosity >= 1), verbosity_(verbosity), steps_(steps) {}
   void update(const lifelong::StepInfo& s) {
+    if (verbosity_ >= 2) {  // one line per step, for profiling
+      err_ << "step " << s.t << " wall_ms " << s.step_ms << " cpu_ms " << s.step_cpu_ms << " finished "
+           << s.tasks_finished << "\n";
+      return;
+    }
     if (!on_) return;
     const double now = clock_.elapsed_ms();
     if (now < 2000 || now - last_ < (tty_ ? 250 : 10000)) return;
@@ -71,7 +76,7 @@ class Progress {
   }
   std::ostream& err_;
   bool tty_, on_, drawn_ = false;
-  int steps_;
+  int verbosity_, steps_;
   Deadline clock_;
   double last_ = -1e9;
 };
@@ -221,7 +226,7 @@ Action add_lifelong(CLI::App& app) {
   app.add_option("--stuck-window", p.stuck_window, "steps without progress that make an agent stuck")
       ->capture_default_str();
   app.add_flag("--no-unstick", [&p](std::int64_t) { p.unstick = false; }, "count stuck agents but do not boost them");
-  app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent; 1: summary and progress)")
+  app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent; 1: summary and progress; 2: one line per step)")
       ->capture_default_str();
   return [flags](Streams io) { return run_lifelong(*flags, io); };
 }

@@ -27,7 +27,8 @@ struct LifelongParams {
 // One committed step, for progress displays.
 struct StepInfo {
   int t = 0;                  // Q_t was just committed
-  double step_ms = 0;         // planning time of this step
+  double step_ms = 0;         // planning time of this step (wall clock)
+  double step_cpu_ms = 0;     // ... CPU time of the planning thread
   long long tasks_finished = 0;
   double mean_step_ms = 0;
   double max_step_ms = 0;

@@ -209,7 +209,8 @@ LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step)
     info.max_step_ms = std::max(info.max_step_ms, info.step_ms);
     info.mean_step_ms = total_ms / (t + 1);
     result_.step_ms.push_back(info.step_ms);
-    result_.step_cpu_ms.push_back(thread_cpu_ms() - cpu_start);
+    info.step_cpu_ms = thread_cpu_ms() - cpu_start;
+    result_.step_cpu_ms.push_back(info.step_cpu_ms);
     info.tasks_finished = assign_.finished();
     if (on_step) on_step(info);
   }
