@@ -118,25 +118,27 @@ def cmd_report(args):
             rows += [json.loads(line) for line in f if line.strip()]
     groups = {}
     for r in rows:
-        key = (r["map"], r["vmax"], r["trot"], r["follower"], r["agents"])
+        key = (r["map"], r["vmax"], r["trot"], r["follower"], r["agents"], " ".join(r["options"]) or "-")
         groups.setdefault(key, []).append(r)
-    print("| map | Vmax | Trot | follower | agents | runs | valid | throughput (mean; min-max) | tasks finished "
-          "(mean) | step ms mean (median of runs) | step ms max (max of runs) | never finished (mean) | "
-          "stuck events (mean) | fallback steps | peak RSS MB |")
-    print("|" + "---|" * 15)
+    print("| map | Vmax | Trot | follower | agents | options | runs | valid | throughput (mean; min-max) | "
+          "tasks finished (mean) | never finished (mean) | step CPU ms mean | step CPU ms max | "
+          "step wall ms mean | step wall ms max | stuck events (mean) | fallback+stop steps | peak RSS MB |")
+    print("|" + "---|" * 18)
     for key in sorted(groups):
         g = groups[key]
         ok = [r for r in g if "throughput" in r]
+        head = f"| {' | '.join(map(str, key))} | {len(g)} | {sum(bool(r.get('valid')) for r in g)} |"
         if not ok:
-            print(f"| {' | '.join(map(str, key))} | {len(g)} | 0 | {g[0].get('error', 'failed')} |" + " |" * 9)
+            print(head + f" {g[0].get('error', 'failed')} |" + " |" * 10)
             continue
         tp = [r["throughput"] for r in ok]
         mean = lambda k: sum(r[k] for r in ok) / len(ok)  # noqa: E731
-        print(f"| {' | '.join(map(str, key))} | {len(g)} | {sum(bool(r.get('valid')) for r in g)} | "
-              f"{sum(tp) / len(tp):.3f}; {min(tp):.3f}-{max(tp):.3f} | {mean('tasks_finished'):.0f} | "
-              f"{median([r['mean_step_ms'] for r in ok]):.1f} | {max(r['max_step_ms'] for r in ok):.1f} | "
-              f"{mean('agents_never_finished'):.1f} | {mean('stuck_events'):.1f} | "
-              f"{sum(r['fallback_steps'] for r in ok)} | {max(r['peak_rss_mb'] or 0 for r in ok)} |")
+        print(head + f" {sum(tp) / len(tp):.3f}; {min(tp):.3f}-{max(tp):.3f} | {mean('tasks_finished'):.0f} | "
+              f"{mean('agents_never_finished'):.1f} | {mean('mean_step_cpu_ms'):.1f} | "
+              f"{max(r['max_step_cpu_ms'] for r in ok):.0f} | {mean('mean_step_ms'):.0f} | "
+              f"{max(r['max_step_ms'] for r in ok):.0f} | {mean('stuck_events'):.1f} | "
+              f"{sum(r['fallback_steps'] + r.get('stop_steps', 0) for r in ok)} | "
+              f"{max(r['peak_rss_mb'] or 0 for r in ok)} |")
     if args.plot:
         plot(groups, args.plot)
 
@@ -148,7 +150,7 @@ def plot(groups, path):
     fig, ax = plt.subplots(figsize=(6, 4))
     for m in sorted({k[0] for k in groups}):
         pts = sorted((k[4], [r["throughput"] for r in g if "throughput" in r]) for k, g in groups.items()
-                     if k[0] == m and k[1:4] == (2, 2, "forbid"))
+                     if k[0] == m and k[1:4] == (2, 2, "forbid") and k[5] == "-")
         pts = [(n, tp) for n, tp in pts if tp]
         if not pts:
             continue
