@@ -1,15 +1,15 @@
 #include "mawpf/solvers/lacam.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <deque>
 #include <limits>
 #include <random>
-#include <thread>
 #include <unordered_set>
 
-#include "mawpf/search/distance_table.hpp"
+#include "mawpf/util/hash.hpp"
+#include "mawpf/util/shuffle.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
+#include "solvers/solver_setup.hpp"
 
 namespace mawpf::lacam {
 namespace {
@@ -21,10 +21,6 @@ struct LowNode {
   std::int32_t parent;
   std::uint32_t state;
 };
-
-// Work (PIBT calls, deterministic unlike time) without progress before the
-// first restart; about a second of generator work on a laptop core.
-constexpr long long kInitialPatience = 300000;
 
 struct HighNode {
   std::int32_t parent = -1;
@@ -76,7 +72,8 @@ class Search {
   const MotionModel* model_;
   int n_;
   bool macro_;
-  DistanceTables dist_;
+  SolverSetup setup_;
+  DistanceTables& dist_;
   pibt::Generator generator_;
   std::mt19937_64 rng_;
 
@@ -94,13 +91,12 @@ class Search {
   std::vector<pibt::Constraint> constraints_;
   Config fixed_config_;
   long long checks_ = 0, check_failures_ = 0;
-  long long soc_lb_ = -1;  // sum of c*_i once known
 
   // Restarts on stagnation: when `patience_` PIBT calls pass without a new
   // node of smaller h (sum of distances to goal), the root is pushed on top
   // of the stack again (the explored table and all nodes are kept, so the
   // search stays complete); the patience doubles after each restart.
-  long long patience_ = kInitialPatience;
+  long long patience_;  // LacamParams::initial_patience at first
   long long since_best_ = 0;
   long long calls_seen_ = 0;
   long long best_h_ = std::numeric_limits<long long>::max();
@@ -113,19 +109,18 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       model_(instance.model.get()),
       n_(instance.num_agents()),
       macro_(options.params.lacam.macro),
-      dist_(instance),
+      setup_(instance, options),
+      dist_(setup_.tables()),
       generator_(instance, dist_, options.params.pibt, options.seed),
       rng_(options.seed ^ 0x6c6163616d4d4157ULL),
-      explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}) {}
+      explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}),
+      patience_(options.params.lacam.initial_patience) {}
 
 std::size_t Search::hash_config(std::int32_t id) const {
   const std::uint32_t* p = packed(id);
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (int i = 0; i < n_; ++i) h = (h ^ p[i]) * 0x100000001b3ULL;
-  h ^= h >> 33;
-  h *= 0xff51afd7ed558ccdULL;
-  h ^= h >> 33;
-  return static_cast<std::size_t>(h);
+  WordHasher h;
+  for (int i = 0; i < n_; ++i) h.add(p[i]);
+  return static_cast<std::size_t>(h.value());
 }
 
 bool Search::same_config(std::int32_t a, std::int32_t b) const {
@@ -231,7 +226,7 @@ void Search::expand_low(std::int32_t id, std::size_t low, int depth) {
     if (table.get(next) == DistanceTable::kUnreachable) return;
     tree.push_back(LowNode{static_cast<std::int32_t>(low), model_->index(next)});
   });
-  std::shuffle(tree.begin() + first, tree.end(), rng_);
+  portable_shuffle(tree.begin() + first, tree.end(), rng_);
   low_nodes_ += static_cast<long long>(tree.size()) - first;
 }
 
@@ -271,8 +266,7 @@ std::vector<Config> Search::backtrack(std::int32_t id) const {
 }
 
 Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
-  Result result;
-  result.status = status;
+  Result result = setup_.make_result(status);
   if (status == SolveStatus::kSolved) result.plan = std::move(plan);
   const auto& g = generator_.stats();
   result.stats.set("horizon", static_cast<long long>(generator_.horizon()));
@@ -283,19 +277,11 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("generator_failures", g.failures + check_failures_);
   result.stats.set("pibt_calls", g.pibt_calls);
   result.stats.set("restarts", restarts_);
-  if (soc_lb_ >= 0) result.stats.set("soc_lb", soc_lb_);
   return result;
 }
 
 Result Search::run() {
-  dist_.warm_up(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), options_->deadline);
-  if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
-  long long lb = 0;
-  for (int d : dist_.start_distances()) {
-    if (d == DistanceTable::kUnreachable) return finish(SolveStatus::kUnsolvable, {});
-    lb += d;
-  }
-  soc_lb_ = lb;
+  if (const auto stop = setup_.prepare()) return finish(*stop, {});
   add_node({instance_->starts}, -1);
   std::vector<Config> edge;
   while (!open_.empty()) {
