@@ -126,10 +126,11 @@ def cmd_report(args):
     print("|" + "---|" * 18)
     for key in sorted(groups):
         g = groups[key]
-        ok = [r for r in g if "throughput" in r]
-        head = f"| {' | '.join(map(str, key))} | {len(g)} | {sum(bool(r.get('valid')) for r in g)} |"
+        # a run that stopped early (solved=0) has no plan to count: reported, not averaged
+        ok = [r for r in g if r.get("solved") == 1]
+        head = f"| {' | '.join(map(str, key))} | {len(g)} | {sum(bool(r.get('valid')) and r.get('solved') == 1 for r in g)} |"
         if not ok:
-            print(head + f" {g[0].get('error', 'failed')} |" + " |" * 10)
+            print(head + f" {g[0].get('error', 'stopped early (solved=0)')} |" + " |" * 10)
             continue
         tp = [r["throughput"] for r in ok]
         mean = lambda k: sum(r[k] for r in ok) / len(ok)  # noqa: E731
@@ -149,7 +150,7 @@ def plot(groups, path):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 4))
     for m in sorted({k[0] for k in groups}):
-        pts = sorted((k[4], [r["throughput"] for r in g if "throughput" in r]) for k, g in groups.items()
+        pts = sorted((k[4], [r["throughput"] for r in g if r.get("solved") == 1]) for k, g in groups.items()
                      if k[0] == m and k[1:4] == (2, 2, "forbid") and k[5] == "-")
         pts = [(n, tp) for n, tp in pts if tp]
         if not pts:

@@ -188,6 +188,13 @@ TEST_F(LifelongCli, RunWritesAResultThatValidates) {
   EXPECT_NE(bad_tp.out.find("wrong-throughput"), std::string::npos) << bad_tp.out;
   const auto no_tasks = testing::run_cli({"validate", "-m", map, result, "-i", scen});
   EXPECT_EQ(no_tasks.code, 2);
+  // The other readers of result files take lifelong results too.
+  const auto json = testing::run_cli({"export", "--format", "json", "-m", map, result});
+  EXPECT_EQ(json.code, 0) << json.err;
+  EXPECT_NE(json.out.find("\"goal\":null"), std::string::npos);
+  const auto view = testing::run_cli({"view", "-m", map, result, "--tasks", tasks, "-o", dir.path("v.html")});
+  EXPECT_EQ(view.code, 0) << view.err;
+  EXPECT_NE(view.out.find("valid"), std::string::npos) << view.out;
 }
 
 TEST_F(LifelongCli, BadTaskFileIsExitTwoWithFileAndLine) {

@@ -78,7 +78,8 @@ std::string export_plan_json(const ResultFile& r, const Grid& grid) {
     for (const Config& q : r.plan) states.push_back(state_json(q[i], grid, p));
     agents.push_back({{"id", i},
                       {"start", state_json(r.starts[i], grid, p)},
-                      {"goal", state_json(r.goals[i], grid, p)},
+                      // lifelong results (SPEC 8) have no goals
+                      {"goal", i < r.goals.size() ? state_json(r.goals[i], grid, p) : json(nullptr)},
                       {"cost", costs[i] < 0 ? json(nullptr) : json(costs[i])},
                       {"states", std::move(states)}});
   }
