@@ -116,6 +116,8 @@ def cmd_report(args):
     for path in args.results:
         with open(path) as f:
             rows += [json.loads(line) for line in f if line.strip()]
+    # one row per run id: a later file replaces an earlier one's run
+    rows = list({r["id"]: r for r in rows}.values())
     groups = {}
     for r in rows:
         key = (r["map"], r["vmax"], r["trot"], r["follower"], r["agents"], " ".join(r["options"]) or "-")
