@@ -97,3 +97,10 @@ if(MAWPF_BUILD_BENCH)
     target_include_directories(${bench_name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
   endforeach()
 endif()
+
+# The Python module `mawpf` (python/): built when pybind11 is found (Debian:
+# pybind11-dev, python3-dev; scripts/install-deps.sh installs them).
+option(MAWPF_BUILD_PYTHON "Build the Python module mawpf (needs pybind11)" ON)
+if(MAWPF_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

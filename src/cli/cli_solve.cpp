@@ -7,6 +7,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/cli_internal.hpp"
+#include "cli/cli_solve.hpp"
 #include "mawpf/search/distance_table.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
@@ -16,19 +17,6 @@
 namespace mawpf::cli {
 
 namespace {
-
-struct SolveFlags {
-  std::string map, scen, output = "result.txt", solver = "lacam", pibt_variant = "multistep";
-  int agents = 0;
-  double seconds = 10.0;
-  std::uint64_t seed = 0;
-  int verbosity = 0;
-  ModelFlags model;
-  SolverParams params;
-  bool no_prune = false, no_division_sort = false;
-  // Flags that belong to some solvers only: giving one to another solver is an error.
-  std::vector<std::pair<CLI::Option*, std::set<std::string>>> solver_flags;
-};
 
 void add_solver_flags(CLI::App& app, SolveFlags& f) {
   const std::set<std::string> pibt_like = {"pibt", "lacam"};
@@ -67,7 +55,9 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        {"lns2"});
 }
 
-void check_solver_flags(const SolveFlags& f) {
+}  // namespace
+
+void check_solve_flags(const SolveFlags& f) {
   const auto names = solver_names();
   if (std::find(names.begin(), names.end(), f.solver) == names.end()) {
     std::string list;
@@ -82,6 +72,8 @@ void check_solver_flags(const SolveFlags& f) {
   if (f.agents < 1) throw UsageError("-N must be at least 1");
   if (!(f.seconds > 0)) throw UsageError("-t must be positive");
 }
+
+namespace {
 
 ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const Result& result,
                             double comp_time_ms, long long lower_bound) {
@@ -113,14 +105,18 @@ long long compute_lower_bound(const Instance& instance, const Stats& stats) {
   return std::accumulate(distances.begin(), distances.end(), 0LL);
 }
 
-int run_solve(const SolveFlags& f, Streams io) {
-  check_solver_flags(f);
+}  // namespace
+
+Instance load_solve_instance(const SolveFlags& f) {
   const ModelParams params = f.model.to_params();
   auto grid = load_shared_map(f.map);
   const Scenario scenario = load_scenario(f.scen);
   Instance instance = build_instance(grid, scenario, f.agents, params, f.seed);
   instance.map_file = f.map;
+  return instance;
+}
 
+SolveRun run_solve_on(const Instance& instance, const SolveFlags& f) {
   SolveOptions options{Deadline(f.seconds * 1000.0), f.seed, f.verbosity, f.params};
   options.params.pibt.prune = !f.no_prune;
   options.params.pibt.division_sort = !f.no_division_sort;
@@ -129,28 +125,41 @@ int run_solve(const SolveFlags& f, Streams io) {
   const double comp_time_ms = options.deadline.elapsed_ms();
 
   // Safety net: a plan that the validator rejects is never written as solved.
-  std::string self_check = "ok";
+  SolveRun run;
   if (result.status == SolveStatus::kSolved) {
     const auto report = validate_plan(instance, result.plan);
     if (!report.valid()) {
-      self_check = report.violation->message;
-      io.err << "error: solver " << f.solver << " produced an invalid plan: " << self_check << "\n";
+      run.self_check = report.violation->message;
       result.status = SolveStatus::kFailed;
       result.plan.clear();
     }
   }
   const long long lower_bound = compute_lower_bound(instance, result.stats);
-  ResultFile file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
-  std::vector<std::pair<std::string, std::string>> extra = {
-      {"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}, {"scen_file", f.scen}};
-  if (self_check != "ok") extra.push_back({"self_check", self_check});
+  run.file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
+  run.status = result.status;
+  run.extra = {{"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}};
+  if (!f.scen.empty()) run.extra.push_back({"scen_file", f.scen});
+  if (run.self_check != "ok") run.extra.push_back({"self_check", run.self_check});
   for (const auto& kv : result.stats.entries()) {
-    if (kv.first != "soc_lb") extra.push_back(kv);
+    if (kv.first != "soc_lb") run.extra.push_back(kv);
   }
-  write_text_file(f.output, format_result(file, *grid, extra));
+  return run;
+}
+
+namespace {
+
+int run_solve(const SolveFlags& f, Streams io) {
+  check_solve_flags(f);
+  const Instance instance = load_solve_instance(f);
+  const SolveRun run = run_solve_on(instance, f);
+  if (run.self_check != "ok") {
+    io.err << "error: solver " << f.solver << " produced an invalid plan: " << run.self_check << "\n";
+  }
+  const ResultFile& file = run.file;
+  write_text_file(f.output, format_result(file, *instance.grid, run.extra));
   if (f.verbosity >= 1) {
-    io.out << "solver=" << f.solver << " status=" << to_string(result.status) << " soc=" << file.soc
-           << " soc_lb=" << file.soc_lb << " makespan=" << file.makespan << " comp_time=" << comp_time_ms
+    io.out << "solver=" << f.solver << " status=" << to_string(run.status) << " soc=" << file.soc
+           << " soc_lb=" << file.soc_lb << " makespan=" << file.makespan << " comp_time=" << file.comp_time_ms
            << "ms -> " << f.output << "\n";
   }
   return file.solved ? 0 : 1;
@@ -158,12 +167,7 @@ int run_solve(const SolveFlags& f, Streams io) {
 
 }  // namespace
 
-Action add_solve(CLI::App& app) {
-  auto flags = std::make_shared<SolveFlags>();
-  SolveFlags& f = *flags;
-  app.add_option("-m,--map", f.map, "MovingAI map file")->required();
-  app.add_option("-i,--scen", f.scen, "scenario file (MovingAI .scen, optional heading fields)")->required();
-  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+void add_solve_setup_flags(CLI::App& app, SolveFlags& f) {
   app.add_option("--solver", f.solver, "lacam | pibt | pp | lns2")->capture_default_str();
   app.add_option("-t,--time-limit", f.seconds, "time limit in seconds")->capture_default_str();
   app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
@@ -173,9 +177,18 @@ Action add_solve(CLI::App& app) {
   app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
       ->capture_default_str()
       ->check(CLI::IsMember({"forbid", "allow"}));
-  app.add_option("-o,--output", f.output, "result file")->capture_default_str();
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")->capture_default_str();
   add_solver_flags(app, f);
+}
+
+Action add_solve(CLI::App& app) {
+  auto flags = std::make_shared<SolveFlags>();
+  SolveFlags& f = *flags;
+  app.add_option("-m,--map", f.map, "MovingAI map file")->required();
+  app.add_option("-i,--scen", f.scen, "scenario file (MovingAI .scen, optional heading fields)")->required();
+  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+  app.add_option("-o,--output", f.output, "result file")->capture_default_str();
+  add_solve_setup_flags(app, f);
   return [flags](Streams io) { return run_solve(*flags, io); };
 }
 

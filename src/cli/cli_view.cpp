@@ -10,6 +10,7 @@
 #include "mawpf/model/instance.hpp"
 #include "mawpf/io/plan_export.hpp"
 #include "mawpf/io/result_io.hpp"
+#include "mawpf/io/timed_trajectory.hpp"
 #include "mawpf/validate/validator.hpp"
 
 namespace mawpf::cli {
@@ -44,17 +45,29 @@ int run_view(const ViewFlags& f, Streams io) {
 struct ExportFlags {
   std::string map, result, output, format;
   bool no_orientation = false;
+  TimedFrame frame;  // --cell-size, --step-time (timed formats only)
+  CLI::Option* cell_size = nullptr;
+  CLI::Option* step_time = nullptr;
 };
+
+std::string export_text(const ExportFlags& f, const ResultFile& result, const Grid& grid) {
+  if (f.format == "json") return export_plan_json(result, grid);
+  if (f.format == "timed-json") return export_timed_json(result, grid, f.frame, f.result);
+  if (f.format == "timed-csv") return export_timed_csv(result, grid, f.frame, f.result);
+  return export_mapf_visualizer(result, grid, f.result, !f.no_orientation);
+}
 
 int run_export(const ExportFlags& f, Streams io) {
   if (f.no_orientation && f.format != "mapf-visualizer") {
     throw UsageError("--no-orientation applies to --format mapf-visualizer only");
   }
+  const bool timed = f.format.rfind("timed-", 0) == 0;
+  if (!timed && (f.cell_size->count() > 0 || f.step_time->count() > 0)) {
+    throw UsageError("--cell-size and --step-time apply to --format timed-json and timed-csv only");
+  }
   auto grid = load_shared_map(f.map);
   const ResultFile result = load_result(f.result, *grid);
-  const std::string text = f.format == "json"
-                               ? export_plan_json(result, *grid)
-                               : export_mapf_visualizer(result, *grid, f.result, !f.no_orientation);
+  const std::string text = export_text(f, result, *grid);
   if (f.output.empty() || f.output == "-") {
     io.out << text;
   } else {
@@ -76,14 +89,20 @@ Action add_view(CLI::App& app) {
 
 Action add_export(CLI::App& app) {
   auto flags = std::make_shared<ExportFlags>();
-  app.add_option("--format", flags->format, "json or mapf-visualizer")
+  app.add_option("--format", flags->format, "json, mapf-visualizer, timed-json or timed-csv")
       ->required()
-      ->check(CLI::IsMember({"json", "mapf-visualizer"}));
+      ->check(CLI::IsMember({"json", "mapf-visualizer", "timed-json", "timed-csv"}));
   app.add_option("-m,--map", flags->map, "MovingAI map file")->required();
   app.add_option("result", flags->result, "result file")->required();
   app.add_option("-o,--output", flags->output, "file to write (default: standard output)");
   app.add_flag("--no-orientation", flags->no_orientation,
                "mapf-visualizer: positions only, no headings");
+  flags->cell_size = app.add_option("--cell-size", flags->frame.cell_size, "timed-*: metres per cell")
+                         ->capture_default_str()
+                         ->check(CLI::PositiveNumber);
+  flags->step_time = app.add_option("--step-time", flags->frame.step_time, "timed-*: seconds per step")
+                         ->capture_default_str()
+                         ->check(CLI::PositiveNumber);
   return [flags](Streams io) { return run_export(*flags, io); };
 }
 

@@ -1,0 +1,51 @@
+#pragma once
+// `mawpf solve`'s flags and its pipeline, shared with the Python module
+// (python/src/) so that one parser decides the option names, their defaults
+// and their checks, and one function turns an instance into the result file.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli/cli_common.hpp"
+#include "mawpf/io/result_io.hpp"
+#include "mawpf/model/instance.hpp"
+#include "mawpf/solvers/solver.hpp"
+
+namespace mawpf::cli {
+
+struct SolveFlags {
+  std::string map, scen, output = "result.txt", solver = "lacam", pibt_variant = "multistep";
+  int agents = 0;
+  double seconds = 10.0;
+  std::uint64_t seed = 0;
+  int verbosity = 0;
+  ModelFlags model;
+  SolverParams params;
+  bool no_prune = false, no_division_sort = false;
+  // Flags that belong to some solvers only: giving one to another solver is an error.
+  std::vector<std::pair<CLI::Option*, std::set<std::string>>> solver_flags;
+};
+
+// Registers every flag of `mawpf solve` except its files and count (-m, -i,
+// -N, -o) on `app`, bound to `f` (which must outlive the parse and the check).
+void add_solve_setup_flags(CLI::App& app, SolveFlags& f);
+// The checks after parsing: solver name, solver-specific flags, -N, -t (UsageError).
+void check_solve_flags(const SolveFlags& f);
+// The instance of -m, -i, -N, --seed and the model flags, as `mawpf solve` reads it.
+Instance load_solve_instance(const SolveFlags& f);
+
+struct SolveRun {
+  ResultFile file;                                          // the result file's fields
+  std::vector<std::pair<std::string, std::string>> extra;  // its further key=value lines
+  SolveStatus status = SolveStatus::kFailed;
+  std::string self_check = "ok";  // the validator's verdict on a plan reported solved
+};
+// Runs f's solver on `instance` (deadline from -t, started here), checks a
+// solved plan with the validator (an invalid one becomes kFailed) and fills
+// the result file as `mawpf solve` writes it.
+SolveRun run_solve_on(const Instance& instance, const SolveFlags& f);
+
+}  // namespace mawpf::cli
