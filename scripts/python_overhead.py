@@ -4,13 +4,18 @@
 Alternates the two (CLI first, then Python, --rounds times) in the same run and
 prints the medians: the wall time of the whole call (the CLI process from
 exec to exit; the Python call from solve() to the written result file) and
-comp_time (the solver's own clock, the same code path in both). It also checks
-that both wrote the same plan. Usage (from the repository root, after a build):
+comp_time (the solver's own clock, the same code path in both), and the CPU
+time (user + system: the CLI process's; the Python call's, measured in this
+process), which a loaded machine disturbs less than wall time. It also checks
+that both wrote the same plan. With --fresh each Python call runs in a new
+interpreter too (a cold heap like the CLI's; the wall time is then the whole
+python3 process, import included). Usage (from the repository root, after a build):
 
   PYTHONPATH=build/python python3 scripts/python_overhead.py --mawpf build/mawpf
 """
 import argparse
 import os
+import resource
 import pathlib
 import statistics
 import subprocess
@@ -40,6 +45,7 @@ def main() -> int:
     parser.add_argument("--solver", default="lacam")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--rounds", type=int, default=7)
+    parser.add_argument("--fresh", action="store_true", help="each Python call in a new interpreter")
     args = parser.parse_args()
 
     import mawpf  # from PYTHONPATH (build/python) or an installed package
@@ -50,24 +56,38 @@ def main() -> int:
     subprocess.run([args.mawpf, "gen", "-m", map_path, "-N", str(args.agents), "--seed", str(args.seed),
                     "-o", scen], check=True, capture_output=True)
     cli_out, py_out = work / "cli.txt", work / "py.txt"
-    cli_wall, py_wall, cli_comp, py_comp = [], [], [], []
+    cli_wall, py_wall, cli_comp, py_comp, cli_cpu, py_cpu = [], [], [], [], [], []
+
+    def children_cpu() -> float:
+        usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return usage.ru_utime + usage.ru_stime
     for _ in range(args.rounds):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), children_cpu()
         proc = subprocess.run([args.mawpf, "solve", "-m", map_path, "-i", scen, "-N", str(args.agents),
                                "--solver", args.solver, "--seed", str(args.seed), "-t", "60", "-o", cli_out],
                               capture_output=True, text=True)
         cli_wall.append(time.perf_counter() - start)
+        cli_cpu.append(children_cpu() - cpu)
         if proc.returncode != 0:
             print(f"mawpf solve failed ({proc.returncode}): {proc.stderr.strip()}", file=sys.stderr)
             return 1
         cli_comp.append(comp_time(cli_out))
 
-        start = time.perf_counter()
-        res = mawpf.solve(map=str(map_path), scen=str(scen), agents=args.agents, solver=args.solver,
-                          seed=args.seed, time_limit=60)
-        res.write(py_out)
-        py_wall.append(time.perf_counter() - start)
-        py_comp.append(res.comp_time_ms)
+        start, cpu, own_cpu = time.perf_counter(), children_cpu(), time.process_time()
+        if args.fresh:
+            code = ("import mawpf; mawpf.solve(map=%r, scen=%r, agents=%d, solver=%r, seed=%d, time_limit=60)"
+                    ".write(%r)" % (str(map_path), str(scen), args.agents, args.solver, args.seed, str(py_out)))
+            subprocess.run([sys.executable, "-c", code], check=True)
+            py_wall.append(time.perf_counter() - start)
+            py_cpu.append(children_cpu() - cpu)
+            py_comp.append(comp_time(py_out))
+        else:
+            res = mawpf.solve(map=str(map_path), scen=str(scen), agents=args.agents, solver=args.solver,
+                              seed=args.seed, time_limit=60)
+            res.write(py_out)
+            py_wall.append(time.perf_counter() - start)
+            py_cpu.append(time.process_time() - own_cpu)
+            py_comp.append(res.comp_time_ms)
         if solution_lines(cli_out) != solution_lines(py_out):
             print("the plans differ", file=sys.stderr)
             return 1
@@ -76,10 +96,12 @@ def main() -> int:
         c, p = statistics.median(cli), statistics.median(py)
         print(f"{name:<16} cli median {c:10.1f}  python median {p:10.1f}  python/cli {p / c:6.3f}")
 
-    print(f"{args.map}, {args.agents} agents, {args.solver}, seed {args.seed}, {args.rounds} rounds alternating; "
-          f"same plan in every round: yes; soc={res.soc} makespan={res.makespan}")
+    mode = "python in a fresh interpreter per call" if args.fresh else "python calls in this process"
+    print(f"{args.map}, {args.agents} agents, {args.solver}, seed {args.seed}, {args.rounds} rounds alternating "
+          f"({mode}); same plan in every round: yes")
     row("wall ms", [w * 1000 for w in cli_wall], [w * 1000 for w in py_wall])
     row("comp_time ms", cli_comp, py_comp)
+    row("cpu ms", [c * 1000 for c in cli_cpu], [c * 1000 for c in py_cpu])
     print("cli wall ms:   ", " ".join(f"{w * 1000:.0f}" for w in cli_wall))
     print("python wall ms:", " ".join(f"{w * 1000:.0f}" for w in py_wall))
     return 0

@@ -24,7 +24,8 @@ void bind_commands(py::module_& m);  // py_commands.cpp: validate and the other 
 
 // States as rows (x, y, heading degrees, v): int32 when every heading of the
 // model is a whole number of degrees (90 % Trot == 0), else float64.
-py::array states_array(const std::vector<Config>& plan, const Grid& grid, int trot);
+// `agents` sets the shape of an empty plan (0, agents, 4).
+py::array states_array(const std::vector<Config>& plan, std::size_t agents, const Grid& grid, int trot);
 py::array config_array(const Config& config, const Grid& grid, int trot);
 
 // A scenario from arrays of rows (x, y) or (x, y, heading degrees), one per

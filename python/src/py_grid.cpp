@@ -108,14 +108,13 @@ void read_rows(const py::array_t<double>& rows, const char* what, std::vector<Sc
 
 }  // namespace
 
-py::array states_array(const std::vector<Config>& plan, const Grid& grid, int trot) {
-  const std::size_t agents = plan.empty() ? 0 : plan.front().size();
+py::array states_array(const std::vector<Config>& plan, std::size_t agents, const Grid& grid, int trot) {
   if (90 % trot == 0) return fill_states<std::int32_t>(plan, agents, grid, trot);
   return fill_states<double>(plan, agents, grid, trot);
 }
 
 py::array config_array(const Config& config, const Grid& grid, int trot) {
-  py::array all = states_array({config}, grid, trot);
+  py::array all = states_array({config}, config.size(), grid, trot);
   return all[py::int_(0)];
 }
 

@@ -110,7 +110,9 @@ void bind_solve(py::module_& m) {
       .def_property_readonly("stats", &stats, "The result file's further keys (status, seed, solver statistics).")
       .def_property_readonly(
           "plan",
-          [](const SolveResult& r) { return states_array(r.run.file.plan, *r.instance.grid, r.instance.params().trot); },
+          [](const SolveResult& r) {
+            return states_array(r.run.file.plan, r.run.file.starts.size(), *r.instance.grid, r.instance.params().trot);
+          },
           "Array (makespan + 1, agents, 4): x, y, heading degrees, v; empty when not solved.")
       .def_property_readonly(
           "starts", [](const SolveResult& r) { return config_array(r.instance.starts, *r.instance.grid, r.instance.params().trot); })

@@ -107,6 +107,10 @@ def test_options_reach_the_solver(maps, scen_dir):
     assert res.validate()[0]
     macro = mawpf.solve(map_path, scen, 30, macro=True, time_limit=0.3)  # solved or not, the flag arrived
     assert macro.stats["macro"] == "1" and macro.validate()[0]
+    if not macro.solved:  # an unsolved result: no plan, no waypoints
+        assert macro.plan.shape == (0, 30, 4) and macro.status == "timeout"
+        with pytest.raises(ValueError, match="no plan"):
+            macro.timed()
     few = make_scen(maps, scen_dir, "random-32-32-10", 10)
     classic = mawpf.solve(map_path, few, 10, solver="lacam", pibt_variant="classic")
     multistep = mawpf.solve(map_path, few, 10, solver="lacam")

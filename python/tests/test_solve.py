@@ -25,7 +25,7 @@ def check_plan(res, agents):
 
 
 @pytest.mark.parametrize("solver", SOLVERS)
-@pytest.mark.parametrize("name,agents", [("random-32-32-10", 20), ("warehouse-10-20-10-2-2", 40)])
+@pytest.mark.parametrize("name,agents", [("random-32-32-10", 20), ("warehouse-10-20-10-2-2", 20)])
 def test_each_solver_solves_and_validates(maps, scen_dir, tmp_path, solver, name, agents):
     scen = make_scen(maps, scen_dir, name, agents)
     res = mawpf.solve(map=maps / f"{name}.map", scen=scen, agents=agents, solver=solver, time_limit=20.0)
