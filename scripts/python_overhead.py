@@ -56,7 +56,7 @@ def main() -> int:
     subprocess.run([args.mawpf, "gen", "-m", map_path, "-N", str(args.agents), "--seed", str(args.seed),
                     "-o", scen], check=True, capture_output=True)
     cli_out, py_out = work / "cli.txt", work / "py.txt"
-    cli_wall, py_wall, cli_comp, py_comp, cli_cpu, py_cpu = [], [], [], [], [], []
+    cli_wall, py_wall, cli_comp, py_comp, cli_cpu, py_cpu, py_call = [], [], [], [], [], [], []
 
     def children_cpu() -> float:
         usage = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -75,10 +75,13 @@ def main() -> int:
 
         start, cpu, own_cpu = time.perf_counter(), children_cpu(), time.process_time()
         if args.fresh:
-            code = ("import mawpf; mawpf.solve(map=%r, scen=%r, agents=%d, solver=%r, seed=%d, time_limit=60)"
-                    ".write(%r)" % (str(map_path), str(scen), args.agents, args.solver, args.seed, str(py_out)))
-            subprocess.run([sys.executable, "-c", code], check=True)
+            code = ("import time, mawpf; t = time.perf_counter(); "
+                    "mawpf.solve(map=%r, scen=%r, agents=%d, solver=%r, seed=%d, time_limit=60).write(%r); "
+                    "print(time.perf_counter() - t)"
+                    % (str(map_path), str(scen), args.agents, args.solver, args.seed, str(py_out)))
+            child = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
             py_wall.append(time.perf_counter() - start)
+            py_call.append(float(child.stdout.strip()))
             py_cpu.append(children_cpu() - cpu)
             py_comp.append(comp_time(py_out))
         else:
@@ -100,10 +103,14 @@ def main() -> int:
     print(f"{args.map}, {args.agents} agents, {args.solver}, seed {args.seed}, {args.rounds} rounds alternating "
           f"({mode}); same plan in every round: yes")
     row("wall ms", [w * 1000 for w in cli_wall], [w * 1000 for w in py_wall])
+    if py_call:  # the call alone inside the fresh interpreter (no startup, no import)
+        row("call wall ms", [w * 1000 for w in cli_wall], [w * 1000 for w in py_call])
     row("comp_time ms", cli_comp, py_comp)
     row("cpu ms", [c * 1000 for c in cli_cpu], [c * 1000 for c in py_cpu])
     print("cli wall ms:   ", " ".join(f"{w * 1000:.0f}" for w in cli_wall))
     print("python wall ms:", " ".join(f"{w * 1000:.0f}" for w in py_wall))
+    if py_call:
+        print("python call ms:", " ".join(f"{w * 1000:.0f}" for w in py_call))
     return 0
 
 
