@@ -2,6 +2,7 @@
 // (src/cli/cli_solve.hpp) on an instance from files or from arrays.
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <iostream>
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
@@ -35,7 +36,7 @@ SolveResult solve_files(const std::string& map, const std::string& scen, int age
   f.scen = scen;
   py::gil_scoped_release release;
   SolveResult out{{}, cli::load_solve_instance(f)};
-  out.run = cli::run_solve_on(out.instance, f);
+  out.run = cli::run_solve_on(out.instance, f, std::cerr);
   return out;
 }
 
@@ -46,7 +47,7 @@ SolveResult solve_memory(std::shared_ptr<Grid> grid, const py::array_t<double>& 
   py::gil_scoped_release release;
   SolveResult out{{}, build_instance(grid, scenario, f.agents, f.model.to_params(), f.seed)};
   out.instance.map_file = grid->name().empty() ? "in-memory" : grid->name();
-  out.run = cli::run_solve_on(out.instance, f);
+  out.run = cli::run_solve_on(out.instance, f, std::cerr);
   return out;
 }
 

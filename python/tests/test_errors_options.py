@@ -130,6 +130,15 @@ def test_options_reach_the_solver(maps, scen_dir):
     a = mawpf.solve(map_path, scen, 30, solver="pp", seed=4, pp_restarts=False)
     b = mawpf.solve(map_path, scen, 30, solver="pp", seed=4)
     np.testing.assert_array_equal(a.plan, b.plan)
+    # --threads changes the warm-up, not the plan.
+    one = mawpf.solve(map_path, scen, 30, threads=1)
+    np.testing.assert_array_equal(one.plan, res_default(map_path, scen).plan)
+    with pytest.raises(ValueError, match="--threads"):
+        mawpf.solve(map_path, scen, 30, threads=0)
+
+
+def res_default(map_path, scen):
+    return mawpf.solve(map_path, scen, 30)
 
 
 def test_validate_reports_violations_and_unreadable_files(maps, scen_dir, tmp_path):

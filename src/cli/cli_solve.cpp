@@ -3,6 +3,7 @@
 #include <numeric>
 #include <memory>
 #include <set>
+#include <string_view>
 #include <vector>
 
 #include "cli/cli_common.hpp"
@@ -96,12 +97,12 @@ ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const
   return file;
 }
 
-// LB: the solver's own figure when it reports one (every solver of this
-// build has the start distances in its tables already), else computed here
-// on two threads with at most two tables alive.
-long long compute_lower_bound(const Instance& instance, const Stats& stats) {
-  if (const std::string* reported = stats.find("soc_lb")) return std::stoll(*reported);
-  const std::vector<int> distances = start_distances_low_memory(instance, 2);
+// LB: the solver's own figure when it reports one (every solver reports it
+// once its tables are warm), else (deadline or unreachable goal before that)
+// computed here on --threads threads with at most that many tables alive.
+long long compute_lower_bound(const Instance& instance, const Result& result, int threads) {
+  if (result.soc_lb) return *result.soc_lb;
+  const std::vector<int> distances = start_distances_low_memory(instance, threads);
   return std::accumulate(distances.begin(), distances.end(), 0LL);
 }
 
@@ -116,11 +117,17 @@ Instance load_solve_instance(const SolveFlags& f) {
   return instance;
 }
 
-SolveRun run_solve_on(const Instance& instance, const SolveFlags& f) {
-  SolveOptions options{Deadline(f.seconds * 1000.0), f.seed, f.verbosity, f.params};
+SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostream& log) {
+  SolveOptions options;
+  options.deadline = Deadline(f.seconds * 1000.0);
+  options.seed = f.seed;
+  options.verbosity = f.verbosity;
+  options.params = f.params;
   options.params.pibt.prune = !f.no_prune;
   options.params.pibt.division_sort = !f.no_division_sort;
   options.params.pibt.variant = f.pibt_variant == "classic" ? PibtVariant::kClassic : PibtVariant::kMultiStep;
+  options.threads = f.threads;
+  options.log = [&log](std::string_view line) { log << line << "\n"; };
   Result result = solve(f.solver, instance, options);
   const double comp_time_ms = options.deadline.elapsed_ms();
 
@@ -134,15 +141,14 @@ SolveRun run_solve_on(const Instance& instance, const SolveFlags& f) {
       result.plan.clear();
     }
   }
-  const long long lower_bound = compute_lower_bound(instance, result.stats);
+  const long long lower_bound = compute_lower_bound(instance, result, options.threads);
   run.file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
   run.status = result.status;
   run.extra = {{"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}};
   if (!f.scen.empty()) run.extra.push_back({"scen_file", f.scen});
   if (run.self_check != "ok") run.extra.push_back({"self_check", run.self_check});
-  for (const auto& kv : result.stats.entries()) {
-    if (kv.first != "soc_lb") run.extra.push_back(kv);
-  }
+  if (result.soc_lb && !result.soc_lb_exact) run.extra.push_back({"soc_lb_exact", "0"});
+  for (const auto& kv : result.stats.entries()) run.extra.push_back(kv);
   return run;
 }
 
@@ -151,7 +157,7 @@ namespace {
 int run_solve(const SolveFlags& f, Streams io) {
   check_solve_flags(f);
   const Instance instance = load_solve_instance(f);
-  const SolveRun run = run_solve_on(instance, f);
+  const SolveRun run = run_solve_on(instance, f, io.err);
   if (run.self_check != "ok") {
     io.err << "error: solver " << f.solver << " produced an invalid plan: " << run.self_check << "\n";
   }
@@ -178,6 +184,9 @@ void add_solve_setup_flags(CLI::App& app, SolveFlags& f) {
       ->capture_default_str()
       ->check(CLI::IsMember({"forbid", "allow"}));
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")->capture_default_str();
+  app.add_option("--threads", f.threads, "threads for the distance tables (default: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
   add_solver_flags(app, f);
 }
 

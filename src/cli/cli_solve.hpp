@@ -4,6 +4,7 @@
 // and their checks, and one function turns an instance into the result file.
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <iosfwd>
 #include <set>
 #include <string>
 #include <utility>
@@ -22,6 +23,7 @@ struct SolveFlags {
   double seconds = 10.0;
   std::uint64_t seed = 0;
   int verbosity = 0;
+  int threads = default_threads();
   ModelFlags model;
   SolverParams params;
   bool no_prune = false, no_division_sort = false;
@@ -45,7 +47,7 @@ struct SolveRun {
 };
 // Runs f's solver on `instance` (deadline from -t, started here), checks a
 // solved plan with the validator (an invalid one becomes kFailed) and fills
-// the result file as `mawpf solve` writes it.
-SolveRun run_solve_on(const Instance& instance, const SolveFlags& f);
+// the result file as `mawpf solve` writes it. The solver's log lines go to `log`.
+SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostream& log);
 
 }  // namespace mawpf::cli
