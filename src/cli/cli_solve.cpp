@@ -42,7 +42,7 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        pibt_like);
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
        {"lacam"});
-  bind(app.add_option("--neighborhood", f.params.lns2.neighborhood,
+  bind(app.add_option("--neighborhood", f.neighborhood,
                       "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
            ->capture_default_str()
            ->check(CLI::IsMember({"adaptive", "collision", "randomwalk", "random"})),
@@ -125,7 +125,9 @@ SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostrea
   options.params = f.params;
   options.params.pibt.prune = !f.no_prune;
   options.params.pibt.division_sort = !f.no_division_sort;
-  options.params.pibt.variant = f.pibt_variant == "classic" ? PibtVariant::kClassic : PibtVariant::kMultiStep;
+  // Both names were checked by CLI11 (IsMember) at parse time.
+  options.params.pibt.variant = parse_pibt_variant(f.pibt_variant).value();
+  options.params.lns2.neighborhood = parse_lns2_neighborhood(f.neighborhood).value();
   options.threads = f.threads;
   options.log = [&log](std::string_view line) { log << line << "\n"; };
   Result result = solve(f.solver, instance, options);

@@ -18,7 +18,9 @@
 namespace mawpf::cli {
 
 struct SolveFlags {
-  std::string map, scen, output = "result.txt", solver = "lacam", pibt_variant = "multistep";
+  std::string map, scen, output = "result.txt", solver = "lacam";
+  std::string pibt_variant = to_string(PibtParams{}.variant);
+  std::string neighborhood = to_string(Lns2Params{}.neighborhood);
   int agents = 0;
   double seconds = 10.0;
   std::uint64_t seed = 0;
