@@ -8,6 +8,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/cli_internal.hpp"
+#include "cli/cli_solve.hpp"
 #include "mawpf/search/distance_table.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
@@ -17,23 +18,6 @@
 namespace mawpf::cli {
 
 namespace {
-
-struct SolveFlags {
-  std::string map, scen, output = "result.txt", solver = "lacam";
-  std::string pibt_variant = to_string(PibtParams{}.variant);
-  std::string neighborhood = to_string(Lns2Params{}.neighborhood);
-  std::string anytime_mode = to_string(LacamParams{}.anytime_mode);
-  int agents = 0;
-  double seconds = 10.0;
-  std::uint64_t seed = 0;
-  int verbosity = 0;
-  int threads = default_threads();
-  ModelFlags model;
-  SolverParams params;
-  bool no_prune = false, no_division_sort = false;
-  // Flags that belong to some solvers only: giving one to another solver is an error.
-  std::vector<std::pair<CLI::Option*, std::set<std::string>>> solver_flags;
-};
 
 void add_solver_flags(CLI::App& app, SolveFlags& f) {
   const std::set<std::string> pibt_like = {"pibt", "lacam"};
@@ -100,7 +84,9 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        {"lns2"});
 }
 
-void check_solver_flags(const SolveFlags& f) {
+}  // namespace
+
+void check_solve_flags(const SolveFlags& f) {
   const auto names = solver_names();
   if (std::find(names.begin(), names.end(), f.solver) == names.end()) {
     std::string list;
@@ -122,6 +108,8 @@ void check_solver_flags(const SolveFlags& f) {
   }
   if (!(f.seconds > 0)) throw UsageError("-t must be positive");
 }
+
+namespace {
 
 ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const Result& result,
                             double comp_time_ms, long long lower_bound) {
@@ -153,14 +141,18 @@ long long compute_lower_bound(const Instance& instance, const Result& result, in
   return std::accumulate(distances.begin(), distances.end(), 0LL);
 }
 
-int run_solve(const SolveFlags& f, Streams io) {
-  check_solver_flags(f);
+}  // namespace
+
+Instance load_solve_instance(const SolveFlags& f) {
   const ModelParams params = f.model.to_params();
   auto grid = load_shared_map(f.map);
   const Scenario scenario = load_scenario(f.scen);
   Instance instance = build_instance(grid, scenario, f.agents, params, f.seed);
   instance.map_file = f.map;
+  return instance;
+}
 
+SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostream& log) {
   SolveOptions options;
   options.deadline = Deadline(f.seconds * 1000.0);
   options.seed = f.seed;
@@ -173,32 +165,45 @@ int run_solve(const SolveFlags& f, Streams io) {
   options.params.lns2.neighborhood = parse_lns2_neighborhood(f.neighborhood).value();
   options.params.lacam.anytime_mode = parse_anytime_mode(f.anytime_mode).value();
   options.threads = f.threads;
-  options.log = [&io](std::string_view line) { io.err << line << "\n"; };
+  options.log = [&log](std::string_view line) { log << line << "\n"; };
   Result result = solve(f.solver, instance, options);
   const double comp_time_ms = options.deadline.elapsed_ms();
 
   // Safety net: a plan that the validator rejects is never written as solved.
-  std::string self_check = "ok";
+  SolveRun run;
   if (result.status == SolveStatus::kSolved) {
     const auto report = validate_plan(instance, result.plan);
     if (!report.valid()) {
-      self_check = report.violation->message;
-      io.err << "error: solver " << f.solver << " produced an invalid plan: " << self_check << "\n";
+      run.self_check = report.violation->message;
       result.status = SolveStatus::kFailed;
       result.plan.clear();
     }
   }
   const long long lower_bound = compute_lower_bound(instance, result, options.threads);
-  ResultFile file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
-  std::vector<std::pair<std::string, std::string>> extra = {
-      {"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}, {"scen_file", f.scen}};
-  if (self_check != "ok") extra.push_back({"self_check", self_check});
-  if (result.soc_lb && !result.soc_lb_exact) extra.push_back({"soc_lb_exact", "0"});
-  for (const auto& kv : result.stats.entries()) extra.push_back(kv);
-  write_text_file(f.output, format_result(file, *grid, extra));
+  run.file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
+  run.status = result.status;
+  run.extra = {{"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}};
+  if (!f.scen.empty()) run.extra.push_back({"scen_file", f.scen});
+  if (run.self_check != "ok") run.extra.push_back({"self_check", run.self_check});
+  if (result.soc_lb && !result.soc_lb_exact) run.extra.push_back({"soc_lb_exact", "0"});
+  for (const auto& kv : result.stats.entries()) run.extra.push_back(kv);
+  return run;
+}
+
+namespace {
+
+int run_solve(const SolveFlags& f, Streams io) {
+  check_solve_flags(f);
+  const Instance instance = load_solve_instance(f);
+  const SolveRun run = run_solve_on(instance, f, io.err);
+  if (run.self_check != "ok") {
+    io.err << "error: solver " << f.solver << " produced an invalid plan: " << run.self_check << "\n";
+  }
+  const ResultFile& file = run.file;
+  write_text_file(f.output, format_result(file, *instance.grid, run.extra));
   if (f.verbosity >= 1) {
-    io.out << "solver=" << f.solver << " status=" << to_string(result.status) << " soc=" << file.soc
-           << " soc_lb=" << file.soc_lb << " makespan=" << file.makespan << " comp_time=" << comp_time_ms
+    io.out << "solver=" << f.solver << " status=" << to_string(run.status) << " soc=" << file.soc
+           << " soc_lb=" << file.soc_lb << " makespan=" << file.makespan << " comp_time=" << file.comp_time_ms
            << "ms -> " << f.output << "\n";
   }
   return file.solved ? 0 : 1;
@@ -206,12 +211,7 @@ int run_solve(const SolveFlags& f, Streams io) {
 
 }  // namespace
 
-Action add_solve(CLI::App& app) {
-  auto flags = std::make_shared<SolveFlags>();
-  SolveFlags& f = *flags;
-  app.add_option("-m,--map", f.map, "MovingAI map file")->required();
-  app.add_option("-i,--scen", f.scen, "scenario file (MovingAI .scen, optional heading fields)")->required();
-  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+void add_solve_setup_flags(CLI::App& app, SolveFlags& f) {
   app.add_option("--solver", f.solver, "lacam | pibt | pp | lns2")->capture_default_str();
   app.add_option("-t,--time-limit", f.seconds, "time limit in seconds")->capture_default_str();
   app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
@@ -221,12 +221,21 @@ Action add_solve(CLI::App& app) {
   app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
       ->capture_default_str()
       ->check(CLI::IsMember({"forbid", "allow"}));
-  app.add_option("-o,--output", f.output, "result file")->capture_default_str();
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")->capture_default_str();
   app.add_option("--threads", f.threads, "threads for the distance tables (default: all cores)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
   add_solver_flags(app, f);
+}
+
+Action add_solve(CLI::App& app) {
+  auto flags = std::make_shared<SolveFlags>();
+  SolveFlags& f = *flags;
+  app.add_option("-m,--map", f.map, "MovingAI map file")->required();
+  app.add_option("-i,--scen", f.scen, "scenario file (MovingAI .scen, optional heading fields)")->required();
+  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+  app.add_option("-o,--output", f.output, "result file")->capture_default_str();
+  add_solve_setup_flags(app, f);
   return [flags](Streams io) { return run_solve(*flags, io); };
 }
 
