@@ -13,8 +13,17 @@ option(MAWPF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(MAWPF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MAWPF_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+option(MAWPF_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; ASan+UBSan)" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
-if(MAWPF_SANITIZE)
+if(MAWPF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MAWPF_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(MAWPF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -85,6 +94,17 @@ if(MAWPF_BUILD_TESTS)
   else()
     message(WARNING "node, npm or /usr/bin/chromium missing: the viewer's browser test is not registered")
   endif()
+endif()
+
+if(MAWPF_FUZZ)
+  # One harness per reader (fuzz/fuzz_*.cpp); scripts/fuzz.sh builds, seeds and runs them.
+  file(GLOB MAWPF_FUZZERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+  foreach(fuzz_src ${MAWPF_FUZZERS})
+    get_filename_component(fuzz_name ${fuzz_src} NAME_WE)
+    add_executable(${fuzz_name} ${fuzz_src})
+    target_link_libraries(${fuzz_name} PRIVATE mawpf_lib)
+    target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 if(MAWPF_BUILD_BENCH)

@@ -2,6 +2,9 @@
 # The whole test suite: installs the dependencies (Debian packages), builds,
 # and runs every GoogleTest test through CTest. `--sanitize` builds and runs
 # the same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
+# `--fuzz` runs the default suite, then every libFuzzer harness for 30 s
+# (scripts/fuzz.sh; skipped with a message when clang++ is missing). The
+# default run does not fuzz.
 # Benchmark maps are read from ../shared/maps (override with MAWPF_MAPS=DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,3 +18,7 @@ else
 fi
 cd "$BUILD_DIR"
 ctest --output-on-failure -j "$(nproc)" --timeout 600
+if [ "${1:-}" = "--fuzz" ]; then
+  cd ..
+  bash scripts/fuzz.sh 30
+fi

@@ -1,11 +1,32 @@
 #include "mawpf/cli/cli.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include "cli/cli_internal.hpp"
+#include "mawpf/io/text.hpp"
 #include "mawpf/util/error.hpp"
 
 namespace mawpf::cli {
+
+namespace {
+
+// CLI11's own messages quote the offending argument whole ("not expected:
+// <10 MB>"): words longer than twice kMaxQuoted are cut to kMaxQuoted.
+std::string clip_long_words(const std::string& message) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < message.size()) {
+    const std::size_t end = std::min(message.find(' ', i), message.size());
+    const std::string_view word(message.data() + i, end - i);
+    out += word.size() > 2 * kMaxQuoted ? std::string(word.substr(0, kMaxQuoted)) + "..." : std::string(word);
+    if (end < message.size()) out += ' ';
+    i = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
 
 int run(int argc, char** argv) { return run(argc, argv, std::cout, std::cerr); }
 
@@ -25,7 +46,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   const Action export_action = add_export(*exporter);
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "gen" && std::string(argv[1]) != "solve" &&
       std::string(argv[1]) != "validate" && std::string(argv[1]) != "view" && std::string(argv[1]) != "export") {
-    err << "error: unknown command '" << argv[1] << "' (commands: gen, solve, validate, view, export)\n";
+    err << "error: unknown command " << quote(argv[1]) << " (commands: gen, solve, validate, view, export)\n";
     return 2;
   }
   try {
@@ -34,7 +55,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     return app.exit(e, out, err);
   } catch (const CLI::ParseError& e) {
     // One line: CLI11 messages are single sentences.
-    err << "error: " << e.what() << " (see mawpf --help)\n";
+    err << "error: " << clip_long_words(e.what()) << " (see mawpf --help)\n";
     return 2;
   }
   const Streams streams{out, err};
@@ -52,6 +73,10 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     return 2;
   } catch (const std::bad_alloc&) {
     err << "error: out of memory\n";
+    return 2;
+  } catch (const std::exception& e) {
+    // Never an abort: anything else that escapes a command is one line too.
+    err << "error: " << clip_long_words(e.what()) << "\n";
     return 2;
   }
 }

@@ -1,22 +1,32 @@
 #include "cli/cli_common.hpp"
 
-#include <fstream>
-
 #include "cli/cli_internal.hpp"
+#include "cli/cli_numbers.hpp"
 #include "mawpf/util/error.hpp"
 
 namespace mawpf::cli {
 
-std::shared_ptr<const Grid> load_shared_map(const std::string& path) {
-  return std::make_shared<const Grid>(load_map(path));
+void add_file_flags(CLI::App& app, FileFlags& flags) {
+  app.add_option("--max-input-mb", flags.max_input_mb, "largest input file read, in MB")
+      ->capture_default_str()
+      ->transform(strict_int(1, 1 << 20));
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path, 0, "cannot open for writing");
-  out << text;
-  out.flush();
-  if (!out) throw InputError(path, 0, "write failed");
+std::shared_ptr<const Grid> load_shared_map(const std::string& path, const FileFlags& files) {
+  return std::make_shared<const Grid>(parse_map(read_input_file(path, files.max_bytes()), path));
+}
+
+Scenario load_scenario_file(const std::string& path, const FileFlags& files) {
+  return parse_scenario(read_input_file(path, files.max_bytes()), path);
+}
+
+ResultFile load_result_file(const std::string& path, const Grid& grid, const FileFlags& files) {
+  return parse_result(read_input_file(path, files.max_bytes()), path, grid);
+}
+
+void write_text_file(const std::string& path, const std::string& text, const std::vector<std::string>& inputs) {
+  refuse_output_over_input(path, inputs);
+  write_file_atomic(path, text);
 }
 
 ModelParams ModelFlags::to_params() const {

@@ -1,16 +1,32 @@
 #pragma once
 // Helpers shared by the CLI subcommands.
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "mawpf/io/file_safety.hpp"
+#include "mawpf/io/result_io.hpp"
+#include "mawpf/io/scenario.hpp"
 
 #include "mawpf/model/grid.hpp"
 #include "mawpf/model/state.hpp"
 
 namespace mawpf::cli {
 
-std::shared_ptr<const Grid> load_shared_map(const std::string& path);
-// Writes text to `path` (InputError when it cannot be written).
-void write_text_file(const std::string& path, const std::string& text);
+// Every command's input bound (`--max-input-mb`, io/file_safety.hpp).
+struct FileFlags {
+  std::size_t max_input_mb = kDefaultMaxInputMb;
+  std::size_t max_bytes() const { return max_input_mb << 20; }
+};
+void add_file_flags(CLI::App& app, FileFlags& flags);
+
+std::shared_ptr<const Grid> load_shared_map(const std::string& path, const FileFlags& files);
+Scenario load_scenario_file(const std::string& path, const FileFlags& files);
+ResultFile load_result_file(const std::string& path, const Grid& grid, const FileFlags& files);
+// Writes text to `path`, replacing it whole or not at all (InputError when it
+// cannot be written); `inputs` are the command's inputs, never overwritten.
+void write_text_file(const std::string& path, const std::string& text, const std::vector<std::string>& inputs);
 // Model flags with range checks (UsageError).
 struct ModelFlags {
   int vmax = 2;
@@ -19,5 +35,7 @@ struct ModelFlags {
   ModelParams to_params() const;
 };
 constexpr int kMaxModelParam = 16;
+// -N: the largest agent count a result file may hold (result_io's bound).
+constexpr int kMaxAgents = 1 << 24;
 
 }  // namespace mawpf::cli

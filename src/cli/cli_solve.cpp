@@ -7,7 +7,9 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/cli_internal.hpp"
-#include "mawpf/search/distance_table.hpp"
+#include "cli/cli_numbers.hpp"
+#include "mawpf/io/text.hpp"
+#include "mawpf/search/lower_bound.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
 #include "mawpf/solvers/registry.hpp"
@@ -21,9 +23,11 @@ struct SolveFlags {
   std::string map, scen, output = "result.txt", solver = "lacam", pibt_variant = "multistep";
   int agents = 0;
   double seconds = 10.0;
+  std::size_t mem_limit_mb = 0;  // 0: no budget
   std::uint64_t seed = 0;
   int verbosity = 0;
   ModelFlags model;
+  FileFlags files;
   SolverParams params;
   bool no_prune = false, no_division_sort = false;
   // Flags that belong to some solvers only: giving one to another solver is an error.
@@ -38,14 +42,14 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        {"pp"});
   bind(app.add_option("--horizon", f.params.pibt.horizon, "pibt/lacam: horizon L of PIBT for MAWPF")
            ->capture_default_str()
-           ->check(CLI::Range(1, 32)),
+           ->transform(strict_int(1, 32)),
        pibt_like);
   bind(app.add_flag("--no-prune", f.no_prune, "pibt/lacam: keep all candidate paths"), pibt_like);
   bind(app.add_flag("--no-division-sort", f.no_division_sort, "pibt/lacam: sort all candidates at once"),
        pibt_like);
   bind(app.add_option("--sort-k", f.params.pibt.sort_k, "pibt/lacam: K of division sort")
            ->capture_default_str()
-           ->check(CLI::Range(1, 1 << 20)),
+           ->transform(strict_int(1, 1 << 20)),
        pibt_like);
   bind(app.add_option("--pibt-variant", f.pibt_variant, "pibt/lacam: multistep (paper) or classic (one step)")
            ->capture_default_str()
@@ -60,7 +64,7 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        {"lns2"});
   bind(app.add_option("--neighbor-size", f.params.lns2.neighbor_size, "lns2: agents replanned per iteration")
            ->capture_default_str()
-           ->check(CLI::Range(1, 1 << 20)),
+           ->transform(strict_int(1, 1 << 20)),
        {"lns2"});
   bind(app.add_flag("--refine", f.params.lns2.refine,
                     "lns2: after the first solution, improve sum-of-costs until the time limit"),
@@ -72,7 +76,7 @@ void check_solver_flags(const SolveFlags& f) {
   if (std::find(names.begin(), names.end(), f.solver) == names.end()) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw UsageError("--solver: unknown solver '" + f.solver + "' (this build has: " + list + ")");
+    throw UsageError("--solver: unknown solver " + quote(f.solver) + " (this build has: " + list + ")");
   }
   for (const auto& [opt, solvers] : f.solver_flags) {
     if (opt->count() > 0 && !solvers.count(f.solver)) {
@@ -106,26 +110,36 @@ ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const
 
 // LB: the solver's own figure when it reports one (every solver of this
 // build has the start distances in its tables already), else computed here
-// on two threads with at most two tables alive.
-long long compute_lower_bound(const Instance& instance, const Stats& stats) {
-  if (const std::string* reported = stats.find("soc_lb")) return std::stoll(*reported);
-  const std::vector<int> distances = start_distances_low_memory(instance, 2);
-  return std::accumulate(distances.begin(), distances.end(), 0LL);
+// within what is left of the time limit (SPEC 6: a smaller valid bound,
+// soc_lb_exact=0, where the exact one does not fit).
+LowerBound compute_lower_bound(const Instance& instance, const Stats& stats, const Deadline& deadline) {
+  if (const std::string* reported = stats.find("soc_lb")) {
+    return LowerBound{std::stoll(*reported), true, instance.num_agents(), false};
+  }
+  return lower_bound_within(instance, deadline, 2);
 }
 
 int run_solve(const SolveFlags& f, Streams io) {
+  const Deadline reading;  // SPEC 7: the limit counts from the end of reading
   check_solver_flags(f);
   const ModelParams params = f.model.to_params();
-  auto grid = load_shared_map(f.map);
-  const Scenario scenario = load_scenario(f.scen);
+  refuse_output_over_input(f.output, {f.map, f.scen});  // before any work
+  auto grid = load_shared_map(f.map, f.files);
+  const Scenario scenario = load_scenario_file(f.scen, f.files);
   Instance instance = build_instance(grid, scenario, f.agents, params, f.seed);
   instance.map_file = f.map;
 
-  SolveOptions options{Deadline(f.seconds * 1000.0), f.seed, f.verbosity, f.params};
+  const double read_time_ms = reading.elapsed_ms();
+  auto memory = f.mem_limit_mb > 0 ? std::make_shared<MemoryWatch>(f.mem_limit_mb << 20) : nullptr;
+  SolveOptions options{Deadline(f.seconds * 1000.0, memory), f.seed, f.verbosity, f.params};
   options.params.pibt.prune = !f.no_prune;
   options.params.pibt.division_sort = !f.no_division_sort;
   options.params.pibt.variant = f.pibt_variant == "classic" ? PibtVariant::kClassic : PibtVariant::kMultiStep;
   Result result = solve(f.solver, instance, options);
+  // A run stopped by the budget reports it (solvers see an expired deadline).
+  if (result.status != SolveStatus::kSolved && options.deadline.memory_exceeded()) {
+    result.status = SolveStatus::kMemoryLimit;
+  }
   const double comp_time_ms = options.deadline.elapsed_ms();
 
   // Safety net: a plan that the validator rejects is never written as solved.
@@ -139,15 +153,20 @@ int run_solve(const SolveFlags& f, Streams io) {
       result.plan.clear();
     }
   }
-  const long long lower_bound = compute_lower_bound(instance, result.stats);
-  ResultFile file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
+  const LowerBound lower_bound = compute_lower_bound(instance, result.stats, options.deadline);
+  ResultFile file = make_result_file(instance, f, result, comp_time_ms, lower_bound.value);
   std::vector<std::pair<std::string, std::string>> extra = {
       {"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}, {"scen_file", f.scen}};
+  if (!lower_bound.exact) {
+    extra.push_back({"soc_lb_exact", "0"});
+    extra.push_back({"soc_lb_exact_agents", std::to_string(lower_bound.exact_agents)});
+  }
+  extra.push_back({"read_time", format_milliseconds(read_time_ms)});
   if (self_check != "ok") extra.push_back({"self_check", self_check});
   for (const auto& kv : result.stats.entries()) {
     if (kv.first != "soc_lb") extra.push_back(kv);
   }
-  write_text_file(f.output, format_result(file, *grid, extra));
+  write_text_file(f.output, format_result(file, *grid, extra), {f.map, f.scen});
   if (f.verbosity >= 1) {
     io.out << "solver=" << f.solver << " status=" << to_string(result.status) << " soc=" << file.soc
            << " soc_lb=" << file.soc_lb << " makespan=" << file.makespan << " comp_time=" << comp_time_ms
@@ -163,18 +182,34 @@ Action add_solve(CLI::App& app) {
   SolveFlags& f = *flags;
   app.add_option("-m,--map", f.map, "MovingAI map file")->required();
   app.add_option("-i,--scen", f.scen, "scenario file (MovingAI .scen, optional heading fields)")->required();
-  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")
+      ->required()
+      ->transform(strict_int(1, kMaxAgents));
   app.add_option("--solver", f.solver, "lacam | pibt | pp | lns2")->capture_default_str();
-  app.add_option("-t,--time-limit", f.seconds, "time limit in seconds")->capture_default_str();
+  app.add_option("-t,--time-limit", f.seconds, "time limit in seconds")
+      ->capture_default_str()
+      ->transform(strict_seconds());
+  app.add_option("--mem-limit", f.mem_limit_mb,
+                 "memory budget in MB (resident set): stop with status=memory beyond it (0: none)")
+      ->capture_default_str()
+      ->transform(strict_int(0, 1 << 30));
   app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
-      ->capture_default_str();
-  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")->capture_default_str();
-  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")->capture_default_str();
+      ->capture_default_str()
+      ->transform(strict_seed());
+  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")
+      ->capture_default_str()
+      ->transform(strict_int(1, kMaxModelParam));
+  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")
+      ->capture_default_str()
+      ->transform(strict_int(1, kMaxModelParam));
   app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
       ->capture_default_str()
       ->check(CLI::IsMember({"forbid", "allow"}));
   app.add_option("-o,--output", f.output, "result file")->capture_default_str();
-  app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")->capture_default_str();
+  app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")
+      ->capture_default_str()
+      ->transform(strict_int(0, 9));
+  add_file_flags(app, f.files);
   add_solver_flags(app, f);
   return [flags](Streams io) { return run_solve(*flags, io); };
 }

@@ -17,13 +17,13 @@ std::string format_config(const Config& config, const Grid& grid, int trot) {
   return out;
 }
 
-std::string format_ms(double ms) {
+}  // namespace
+
+std::string format_milliseconds(double ms) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3f", ms);
   return buffer;
 }
-
-}  // namespace
 
 std::string format_result(const ResultFile& r, const Grid& grid,
                           const std::vector<std::pair<std::string, std::string>>& extra) {
@@ -36,7 +36,7 @@ std::string format_result(const ResultFile& r, const Grid& grid,
   out += "soc=" + std::to_string(r.soc) + "\n";
   out += "soc_lb=" + std::to_string(r.soc_lb) + "\n";
   out += "makespan=" + std::to_string(r.makespan) + "\n";
-  out += "comp_time=" + format_ms(r.comp_time_ms) + "\n";
+  out += "comp_time=" + format_milliseconds(r.comp_time_ms) + "\n";
   out += "vmax=" + std::to_string(r.params.vmax) + "\n";
   out += "trot=" + std::to_string(trot) + "\n";
   out += "follower=" + to_string(r.params.follower) + "\n";
@@ -124,12 +124,14 @@ const std::string& required(const ResultFile& r, const std::string& key, const s
 long long required_int(const ResultFile& r, const std::string& key, const std::string& file, int last_line,
                        long long lo, long long hi) {
   const std::string& text = required(r, key, file, last_line);
-  const auto v = parse_double(text);
-  if (!v || *v != static_cast<double>(static_cast<long long>(*v)) || *v < lo || *v > hi) {
+  // Decimal digits only: "10.0", "0xA" and "9e28" are not integers here (and
+  // no out-of-range double is ever cast).
+  const auto v = parse_int64(text);
+  if (!v || *v < lo || *v > hi) {
     throw InputError(file, r.key_lines.at(key), "'" + key + "' must be an integer in [" + std::to_string(lo) +
-                                                     ", " + std::to_string(hi) + "], got '" + text + "'");
+                                                     ", " + std::to_string(hi) + "], got " + quote(text));
   }
-  return static_cast<long long>(*v);
+  return *v;
 }
 
 void read_header(ResultFile& r, const std::string& file, int last_line) {
@@ -141,7 +143,7 @@ void read_header(ResultFile& r, const std::string& file, int last_line) {
   r.soc_lb = required_int(r, "soc_lb", file, last_line, -1, 1LL << 40);
   r.makespan = required_int(r, "makespan", file, last_line, -1, 1LL << 40);
   const auto ms = parse_double(required(r, "comp_time", file, last_line));
-  if (!ms) throw InputError(file, r.key_lines.at("comp_time"), "'comp_time' is not a number");
+  if (!ms || *ms < 0) throw InputError(file, r.key_lines.at("comp_time"), "'comp_time' is not a number >= 0");
   r.comp_time_ms = *ms;
   r.params.vmax = static_cast<int>(required_int(r, "vmax", file, last_line, 1, kMaxParam));
   r.params.trot = static_cast<int>(required_int(r, "trot", file, last_line, 1, kMaxParam));
@@ -165,7 +167,7 @@ ResultFile parse_result(const std::string& text, const std::string& file, const 
     const auto eq = line.find('=');
     if (eq == std::string::npos || eq == 0) throw InputError(file, line_no, "expected key=value");
     const std::string key = line.substr(0, eq);
-    if (r.keys.count(key)) throw InputError(file, line_no, "duplicate key '" + key + "'");
+    if (r.keys.count(key)) throw InputError(file, line_no, "duplicate key " + quote(key));
     r.keys[key] = line.substr(eq + 1);
     r.key_lines[key] = line_no;
     if (key == "solution") break;

@@ -1,5 +1,6 @@
 #include "mawpf/io/scenario.hpp"
 
+#include <cstdio>
 #include <random>
 #include <unordered_map>
 
@@ -24,11 +25,11 @@ ScenarioEntry parse_entry(const std::string& line, int line_no, const std::strin
   for (int k = 0; k < 8; ++k) {
     if (ints[k] == nullptr) continue;
     const auto value = parse_int(fields[k]);
-    if (!value) throw InputError(file, line_no, std::string(names[k]) + " is not an integer: '" + fields[k] + "'");
+    if (!value) throw InputError(file, line_no, std::string(names[k]) + " is not an integer: " + quote(fields[k]));
     *ints[k] = *value;
   }
   const auto optimal = parse_double(fields[8]);
-  if (!optimal) throw InputError(file, line_no, "optimal length is not a number: '" + fields[8] + "'");
+  if (!optimal) throw InputError(file, line_no, "optimal length is not a number: " + quote(fields[8]));
   e.optimal_length = *optimal;
   if (fields.size() == 11) {
     e.start_degrees = parse_double(fields[9]);
@@ -75,7 +76,10 @@ std::uint8_t checked_heading(std::optional<double> degrees, std::mt19937_64& rng
   if (!degrees) return static_cast<std::uint8_t>(drawn);
   const int heading = heading_from_degrees(*degrees, trot);
   if (heading < 0) {
-    throw InputError(file, e.line, std::string(what) + " heading " + std::to_string(*degrees) +
+    // %g: a heading of 1e300 is printed as "1e+300", not as 301 digits.
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", *degrees);
+    throw InputError(file, e.line, std::string(what) + " heading " + text +
                                        " is not a multiple of 90/Trot in [0, 360)");
   }
   return static_cast<std::uint8_t>(heading);

@@ -1,5 +1,6 @@
 #include "mawpf/io/text.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -48,23 +49,47 @@ std::vector<std::string> split_tabs(std::string_view line) {
   }
 }
 
-std::optional<int> parse_int(std::string_view word) {
-  int value = 0;
+namespace {
+
+template <class T>
+std::optional<T> parse_decimal(std::string_view word, bool allow_sign) {
   if (word.empty()) return std::nullopt;
   const char* first = word.data();
-  if (*first == '+') ++first;
-  const auto [ptr, ec] = std::from_chars(first, word.data() + word.size(), value);
-  if (ec != std::errc() || ptr != word.data() + word.size()) return std::nullopt;
+  const char* last = word.data() + word.size();
+  if (*first == '+' && allow_sign) ++first;
+  // from_chars takes a '-' itself: never after a '+' ("+-1"), never for seeds.
+  if (first == last || (*first == '-' && (!allow_sign || first != word.data()))) return std::nullopt;
+  T value{};
+  const auto [ptr, ec] = std::from_chars(first, last, value, 10);
+  if (ec != std::errc() || ptr != last) return std::nullopt;
   return value;
+}
+
+}  // namespace
+
+std::optional<int> parse_int(std::string_view word) { return parse_decimal<int>(word, true); }
+std::optional<long long> parse_int64(std::string_view word) { return parse_decimal<long long>(word, true); }
+std::optional<std::uint64_t> parse_uint64(std::string_view word) {
+  return parse_decimal<std::uint64_t>(word, false);
 }
 
 std::optional<double> parse_double(std::string_view word) {
   if (word.empty() || word.size() > 64) return std::nullopt;
+  // strtod alone would also take "0x1p3", "inf", "nan" and leading spaces.
+  const bool decimal = std::all_of(word.begin(), word.end(), [](char c) {
+    return (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E';
+  });
+  if (!decimal) return std::nullopt;
   const std::string copy(word);
   char* end = nullptr;
   const double value = std::strtod(copy.c_str(), &end);
   if (end != copy.c_str() + copy.size() || !std::isfinite(value)) return std::nullopt;
   return value;
+}
+
+std::string quote(std::string_view text) {
+  if (text.size() <= kMaxQuoted) return "'" + std::string(text) + "'";
+  return "'" + std::string(text.substr(0, kMaxQuoted)) + "...' (" + std::to_string(text.size()) + " characters)";
 }
 
 std::string describe_char(char c) {

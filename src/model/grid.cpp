@@ -1,10 +1,9 @@
 #include "mawpf/model/grid.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "mawpf/util/error.hpp"
+#include "mawpf/io/file_safety.hpp"
 #include "mawpf/io/text.hpp"
 
 namespace mawpf {
@@ -43,14 +42,7 @@ const std::vector<int>& Grid::components() const {
   return components_;
 }
 
-std::string read_file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read file");
-  return buffer.str();
-}
+std::string read_file_text(const std::string& path) { return read_input_file(path); }
 
 namespace {
 
@@ -60,7 +52,7 @@ int parse_header_number(const std::vector<std::string>& words, const std::string
   const auto value = parse_int(words.size() == 2 ? words[1] : "");
   if (!value || *value <= 0 || *value > kMaxSide) {
     throw InputError(file, line, "expected '" + words[0] + " N' with 1 <= N <= " +
-                                     std::to_string(kMaxSide));
+                                     std::to_string(kMaxSide) + ", got " + quote(words.size() > 1 ? words[1] : ""));
   }
   return *value;
 }

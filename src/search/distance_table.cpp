@@ -1,7 +1,6 @@
 #include "mawpf/search/distance_table.hpp"
 
-#include <atomic>
-#include <thread>
+#include "search/index_threads.hpp"
 
 namespace mawpf {
 
@@ -45,6 +44,16 @@ std::uint16_t DistanceTable::get(const AgentState& s) {
   return get_index(model_->index(s));
 }
 
+std::optional<std::uint16_t> DistanceTable::get_within(const AgentState& s, const Deadline& deadline) {
+  if (!model_->is_valid_state(s)) return kUnreachable;
+  const std::uint32_t index = model_->index(s);
+  while (dist_[index] == kUnreachable && !is_complete()) {
+    if (deadline.expired()) return std::nullopt;
+    for (int k = 0; k < kDeadlineStride && dist_[index] == kUnreachable && !is_complete(); ++k) expand_one();
+  }
+  return dist_[index];
+}
+
 void DistanceTable::complete() {
   while (!is_complete()) expand_one();
 }
@@ -74,32 +83,25 @@ long long DistanceTables::lower_bound() {
 }
 
 void DistanceTables::warm_up(int threads, const Deadline& deadline) {
-  for (int i = 0; i < instance_->num_agents(); ++i) agent(i);
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < instance_->num_agents() && !deadline.expired(); i = next++) {
-      tables_[i]->get(instance_->starts[i]);
-    }
-  };
-  std::vector<std::jthread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
+  // Each index is taken by one thread only, so tables_[i] is written by one thread.
+  for_each_index_on_threads(
+      instance_->num_agents(), threads,
+      [&](int i) {
+        if (!tables_[i]) tables_[i] = std::make_unique<DistanceTable>(*instance_->model, instance_->goals[i]);
+        tables_[i]->get_within(instance_->starts[i], deadline);
+      },
+      [&] { return !deadline.expired(); });
 }
 
 std::vector<int> start_distances_low_memory(const Instance& instance, int threads) {
   std::vector<int> distances(instance.num_agents(), 0);
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < instance.num_agents(); i = next++) {
-      DistanceTable table(*instance.model, instance.goals[i]);
-      distances[i] = table.get(instance.starts[i]);
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-  }
+  for_each_index_on_threads(
+      instance.num_agents(), threads,
+      [&](int i) {
+        DistanceTable table(*instance.model, instance.goals[i]);
+        distances[i] = table.get(instance.starts[i]);
+      },
+      [] { return true; });
   return distances;
 }
 

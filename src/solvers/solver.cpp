@@ -10,6 +10,7 @@ std::string to_string(SolveStatus status) {
     case SolveStatus::kTimeout: return "timeout";
     case SolveStatus::kUnsolvable: return "unsolvable";
     case SolveStatus::kFailed: return "failed";
+    case SolveStatus::kMemoryLimit: return "memory";
   }
   return "failed";
 }

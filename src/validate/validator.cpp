@@ -348,6 +348,12 @@ ValidationReport validate_result(const Instance& instance, const ResultFile& res
                                         "makespan=" + std::to_string(result.makespan) + " but the plan's is " +
                                             std::to_string(report.makespan),
                                         grid);
+  } else if (result.soc_lb > result.soc) {
+    // A lower bound above the plan's own cost is a false claim.
+    report.violation = result_violation("soc-lb-above-soc",
+                                        "soc_lb=" + std::to_string(result.soc_lb) + " is above soc=" +
+                                            std::to_string(result.soc),
+                                        grid);
   }
   return report;
 }

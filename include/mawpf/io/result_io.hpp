@@ -30,6 +30,9 @@ struct ResultFile {
   int solution_first_line = 0;              // line of "0:..." (0 when absent)
 };
 
+// "12.345": milliseconds as the result file writes them (comp_time, read_time).
+std::string format_milliseconds(double ms);
+
 // Writes a result file. `extra` holds the further key=value lines.
 std::string format_result(const ResultFile& result, const Grid& grid,
                           const std::vector<std::pair<std::string, std::string>>& extra);

@@ -40,7 +40,8 @@ class Grid {
 Grid parse_map(const std::string& text, const std::string& file);
 // Reads a map file. Throws InputError (unreadable file, malformed header or rows).
 Grid load_map(const std::string& path);
-// Reads a whole file into a string; throws InputError when it cannot be read.
+// Reads a whole file into a string; throws InputError when it cannot be read,
+// is not a regular file or exceeds the default input bound (read_input_file).
 std::string read_file_text(const std::string& path);
 
 }  // namespace mawpf

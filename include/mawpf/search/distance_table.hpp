@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "mawpf/util/deadline.hpp"
@@ -28,6 +29,11 @@ class DistanceTable {
   // Steps from `s` to the goal state; kUnreachable when there is no path.
   std::uint16_t get(const AgentState& s);
   std::uint16_t get_index(std::uint32_t state_index);
+  // As get(), but gives up once `deadline` has passed (checked every
+  // kDeadlineStride expansions, about a millisecond of search): nullopt then,
+  // and the search resumes where it stopped on the next call.
+  std::optional<std::uint16_t> get_within(const AgentState& s, const Deadline& deadline);
+  static constexpr int kDeadlineStride = 4096;
   // Runs the backward search to the end.
   void complete();
   bool is_complete() const { return frontier_.empty(); }
@@ -62,7 +68,11 @@ class DistanceTables {
   long long lower_bound();  // LB = sum of c*_i
   // Creates every agent's table and runs each search until its start state is
   // labelled, on `threads` threads (tables are independent, so this is the one
-  // place where they are built concurrently). Stops early past the deadline.
+  // place where they are built concurrently). Tables are created by the
+  // workers, one at a time, and each search checks the deadline as it runs,
+  // so this returns within about a millisecond of the deadline; tables not
+  // reached stay absent (created lazily by agent()). An exception in a worker
+  // (std::bad_alloc) is rethrown here.
   void warm_up(int threads, const Deadline& deadline);
   std::size_t bytes() const;
 

@@ -23,6 +23,7 @@ enum class SolveStatus : std::uint8_t {
   kTimeout,      // deadline reached first
   kUnsolvable,   // search space exhausted: proven no solution (complete solvers)
   kFailed,       // incomplete solver gave up before the deadline
+  kMemoryLimit,  // stopped at the memory budget (solve --mem-limit); written "memory"
 };
 std::string to_string(SolveStatus status);
 

@@ -1,23 +1,32 @@
 #pragma once
-// A wall-clock deadline passed down to every solver (as in lacam3).
+// A wall-clock deadline passed down to every solver (as in lacam3). It may
+// carry the run's memory budget (memory_watch.hpp): expired() is then also
+// true once the budget is exceeded, so every place that stops at the deadline
+// also stops at the budget; memory_exceeded() tells the two apart.
 #include <chrono>
+#include <memory>
+
+#include "mawpf/util/memory_watch.hpp"
 
 namespace mawpf {
 
 class Deadline {
  public:
   using Clock = std::chrono::steady_clock;
-  explicit Deadline(double limit_ms = 1e12) : start_(Clock::now()), limit_ms_(limit_ms) {}
+  explicit Deadline(double limit_ms = 1e12, std::shared_ptr<MemoryWatch> memory = nullptr)
+      : start_(Clock::now()), limit_ms_(limit_ms), memory_(std::move(memory)) {}
   double elapsed_ms() const {
     return std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
   }
-  bool expired() const { return elapsed_ms() >= limit_ms_; }
+  bool expired() const { return elapsed_ms() >= limit_ms_ || (memory_ && memory_->exceeded()); }
+  bool memory_exceeded() const { return memory_ && memory_->exceeded(); }
   double limit_ms() const { return limit_ms_; }
   double remaining_ms() const { return limit_ms_ - elapsed_ms(); }
 
  private:
   Clock::time_point start_;
   double limit_ms_;
+  std::shared_ptr<MemoryWatch> memory_;  // shared by copies: one budget per run
 };
 
 }  // namespace mawpf

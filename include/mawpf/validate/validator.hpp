@@ -36,6 +36,12 @@ ValidationReport validate_plan(const Instance& instance, const std::vector<Confi
 // goals to match the instance ("wrong-params", "wrong-start", "wrong-goal").
 ValidationReport validate_result(const Instance& instance, const ResultFile& result);
 
+// `mawpf validate --check-lb`: recomputes LB = sum of c*_i (SPEC 5) for the
+// instance, on `threads` threads with one table alive per thread, and
+// reports "wrong-soc-lb" when the result's soc_lb differs from it, or, for a
+// result marked soc_lb_exact=0 (SPEC 6), when it is above it.
+std::optional<Violation> check_lower_bound(const Instance& instance, const ResultFile& result, int threads);
+
 // The single-agent rules behind validate_plan, exposed so that they can be
 // tested on their own. Each returns the fault (rule id, words, cell) or
 // nothing. They never consult the solvers' primitive tables: the rules are

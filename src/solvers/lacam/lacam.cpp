@@ -114,7 +114,7 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       n_(instance.num_agents()),
       macro_(options.params.lacam.macro),
       dist_(instance),
-      generator_(instance, dist_, options.params.pibt, options.seed),
+      generator_(instance, dist_, options.params.pibt, options.seed, &options.deadline),
       rng_(options.seed ^ 0x6c6163616d4d4157ULL),
       explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}) {}
 
@@ -288,6 +288,7 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
 }
 
 Result Search::run() {
+  if (!generator_.ready()) return finish(SolveStatus::kTimeout, {});  // stopped at the deadline
   dist_.warm_up(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), options_->deadline);
   if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
   long long lb = 0;

@@ -108,11 +108,12 @@ class Solver {
 
 bool Solver::compute_distances(Result& result) {
   for (int i = 0; i < n_; ++i) {
-    if (deadline().expired()) {
+    const auto distance = tables_.agent(i).get_within(instance_.starts[i], deadline());
+    if (!distance || deadline().expired()) {
       result.status = SolveStatus::kTimeout;
       return false;
     }
-    distances_.push_back(tables_.get(i, instance_.starts[i]));
+    distances_.push_back(*distance);
     if (distances_.back() == DistanceTable::kUnreachable) {
       result.status = SolveStatus::kUnsolvable;
       return false;
@@ -337,6 +338,10 @@ void Solver::sample_collisions() {
 }
 
 void Solver::write_stats(Result& result) const {
+  // LB from the c*_i already computed, so the CLI does not build N tables again.
+  if (static_cast<int>(distances_.size()) == n_) {
+    result.stats.set("soc_lb", std::accumulate(distances_.begin(), distances_.end(), 0LL));
+  }
   result.stats.set("lns_iterations", static_cast<long long>(iterations_));
   result.stats.set("initial_collisions", static_cast<long long>(initial_collisions_));
   result.stats.set("final_collisions",

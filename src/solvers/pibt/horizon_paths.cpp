@@ -12,25 +12,30 @@ std::size_t CandidateSet::bytes() const {
 }
 
 HorizonPaths::HorizonPaths(const MotionModel& model, int horizon, bool prune,
-                           std::size_t max_cache_bytes)
+                           std::size_t max_cache_bytes, const Deadline* deadline)
     : model_(&model), horizon_(horizon), prune_(prune), max_cache_bytes_(max_cache_bytes) {
   if (horizon < 1 || horizon > 32) throw std::invalid_argument("horizon must be in [1, 32]");
-  build_successor_graph();
+  if (!build_successor_graph(deadline)) return;  // ready_ stays false
   cache_.resize(model.num_states());
   slot_.assign(model.num_states(), 0);
   stamp_.assign(model.num_states(), 0);
+  ready_ = !(deadline && deadline->expired());
 }
 
-void HorizonPaths::build_successor_graph() {
+bool HorizonPaths::build_successor_graph(const Deadline* deadline) {
+  // Checked every 16,384 states (about a millisecond).
+  const auto expired = [&](std::uint32_t k) { return (k & 16383) == 0 && deadline && deadline->expired(); };
   const auto n = static_cast<std::uint32_t>(model_->num_states());
   state_of_.resize(n);
   dead_.resize(n);
   for (std::uint32_t k = 0; k < n; ++k) {
+    if (expired(k)) return false;
     state_of_[k] = model_->state_at(k);
     dead_[k] = model_->stop_path_is_free(state_of_[k]) ? 0 : 1;
   }
   succ_begin_.assign(n + 1, 0);
   for (std::uint32_t k = 0; k < n; ++k) {
+    if (expired(k)) return false;
     succ_begin_[k] = static_cast<std::uint32_t>(succ_.size());
     if (dead_[k]) continue;  // nothing continues from a dead end
     model_->for_each_successor(state_of_[k], [&](const AgentState& next) {
@@ -39,6 +44,7 @@ void HorizonPaths::build_successor_graph() {
     });
   }
   succ_begin_[n] = static_cast<std::uint32_t>(succ_.size());
+  return true;
 }
 
 const CandidateSet& HorizonPaths::get(const AgentState& start) {

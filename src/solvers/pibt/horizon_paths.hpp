@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "mawpf/model/motion_model.hpp"
+#include "mawpf/util/deadline.hpp"
 #include "mawpf/model/state.hpp"
 
 namespace mawpf {
@@ -59,8 +60,12 @@ class HorizonPaths {
  public:
   // `model` is not owned and must outlive this object. The cache is dropped
   // as a whole by trim() once it holds more than `max_cache_bytes`.
+  // With a `deadline` the construction (a pass over every state: seconds on
+  // a 1000 x 1000 map) stops once it has passed, and ready() is then false.
   HorizonPaths(const MotionModel& model, int horizon, bool prune,
-               std::size_t max_cache_bytes = std::size_t{512} << 20);
+               std::size_t max_cache_bytes = kDefaultMaxCacheBytes, const Deadline* deadline = nullptr);
+  static constexpr std::size_t kDefaultMaxCacheBytes = std::size_t{512} << 20;
+  bool ready() const { return ready_; }
 
   int horizon() const { return horizon_; }
   // The candidates of `start` (cached). The reference stays valid until trim().
@@ -78,7 +83,7 @@ class HorizonPaths {
   std::span<const std::uint32_t> successors(std::uint32_t s) const {
     return {succ_.data() + succ_begin_[s], succ_begin_[s + 1] - succ_begin_[s]};
   }
-  void build_successor_graph();
+  bool build_successor_graph(const Deadline* deadline);  // false: stopped at the deadline
   std::unique_ptr<CandidateSet> enumerate(const AgentState& start);
   void dfs(CandidateSet& set, std::uint32_t s, std::uint32_t parent, int depth, int moves);
   void best_paths(CandidateSet& set, std::uint32_t start, std::uint32_t first);
@@ -97,6 +102,7 @@ class HorizonPaths {
   std::vector<AgentState> state_of_;       // state index -> state
   std::vector<std::uint32_t> succ_begin_;  // CSR of live successors
   std::vector<std::uint32_t> succ_;
+  bool ready_ = false;
 
   // Enumeration scratch (reused between calls): per node of the dynamic
   // program its state index, moves and arrival (step of the last change).

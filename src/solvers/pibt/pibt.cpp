@@ -38,7 +38,7 @@ int effective_horizon(const PibtParams& params) {
 }  // namespace
 
 Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtParams& params,
-                     std::uint64_t seed)
+                     std::uint64_t seed, const Deadline* deadline)
     : instance_(&instance),
       model_(instance.model.get()),
       dist_(&dist),
@@ -46,7 +46,7 @@ Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtP
       horizon_(effective_horizon(params)),
       n_(instance.num_agents()),
       rng_(seed),
-      paths_(*instance.model, horizon_, params.prune),
+      paths_(*instance.model, horizon_, params.prune, HorizonPaths::kDefaultMaxCacheBytes, deadline),
       reservation_(*instance.model, horizon_),
       planned_(n_, 0),
       chosen_(static_cast<std::size_t>(n_) * horizon_),
@@ -334,7 +334,11 @@ Result solve(const Instance& instance, const SolveOptions& options) {
     if (d == DistanceTable::kUnreachable) return result;  // kFailed: a goal is unreachable
     soc_lb += d;
   }
-  Generator generator(instance, dist, options.params.pibt, options.seed);
+  Generator generator(instance, dist, options.params.pibt, options.seed, &options.deadline);
+  if (!generator.ready()) {
+    result.status = SolveStatus::kTimeout;
+    return result;
+  }
   std::vector<float> priorities = initial_priorities(instance, dist);
   std::vector<Config> plan{instance.starts};
   std::vector<Config> out;

@@ -56,7 +56,10 @@ struct GeneratorStats {
 class Generator {
  public:
   // `instance` and `dist` are not owned and must outlive the generator.
-  Generator(const Instance& instance, DistanceTables& dist, const PibtParams& params, std::uint64_t seed);
+  // With a `deadline`, building the candidate-path graph stops once it has passed; ready() then is false.
+  Generator(const Instance& instance, DistanceTables& dist, const PibtParams& params, std::uint64_t seed,
+            const Deadline* deadline = nullptr);
+  bool ready() const { return paths_.ready(); }
 
   int horizon() const { return horizon_; }
   // Plans Q_1..Q_L from `from` (written to out[0..L-1]), agents in `order`

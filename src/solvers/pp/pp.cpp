@@ -77,8 +77,9 @@ void shuffle_order(std::vector<int>& order, std::mt19937_64& rng) {
 std::optional<SolveStatus> start_lengths(const Instance& instance, DistanceTables& tables,
                                          const Deadline& deadline, std::vector<int>& lengths) {
   for (int i = 0; i < instance.num_agents(); ++i) {
-    if (deadline.expired()) return SolveStatus::kTimeout;
-    lengths.push_back(tables.get(i, instance.starts[i]));
+    const auto length = tables.agent(i).get_within(instance.starts[i], deadline);
+    if (!length || deadline.expired()) return SolveStatus::kTimeout;
+    lengths.push_back(*length);
     // No single-agent path means no solution at all.
     if (lengths.back() == DistanceTable::kUnreachable) return SolveStatus::kUnsolvable;
   }

@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""The time-limit promise measured (issue 11, SPEC 7): every solver at -t 0.01, 1
+and 3 on warehouse-20-40-10-2-2 (1,600 agents), random-64-64-20 (600) and a
+generated 1024 x 1024 map (2,000 agents; scripts/make_large_map.py). For each
+run: wall time minus the limit, the reading time (the result's read_time),
+the overshoot beyond reading (wall - limit - read_time, the promise is
+<= 100 ms), peak RSS (/usr/bin/time -v), status, whether the file was written
+and whether `mawpf validate` accepts it. Prints a Markdown table.
+
+usage: time_limit_table.py --mawpf build/mawpf [--maps ../shared/maps] [--work /tmp/mawpf-tl]
+                           [--solvers lacam,pibt,pp,lns2] [--limits 0.01,1,3] [--instances all]
+"""
+import argparse
+import os
+import random
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def instances(maps, work):
+    large = os.path.join(work, "random-1024-1024-20.map")
+    if not os.path.exists(large):
+        subprocess.run([sys.executable, os.path.join(HERE, "make_large_map.py"), "-o", large], check=True)
+    return [
+        ("warehouse-20-40-10-2-2", os.path.join(maps, "warehouse-20-40-10-2-2.map"), 1600),
+        ("random-64-64-20", os.path.join(maps, "random-64-64-20.map"), 600),
+        ("random-1024-1024-20", large, 2000),
+    ]
+
+
+def read_map(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    start = lines.index("map") + 1
+    height = int(lines[1].split()[1]) if lines[1].startswith("height") else int(lines[2].split()[1])
+    rows = lines[start:start + height]
+    return len(rows[0]), height, rows
+
+
+def components(width, height, rows):
+    comp = [-1] * (width * height)
+    label = 0
+    for start in range(width * height):
+        if comp[start] >= 0 or rows[start // width][start % width] not in ".GS":
+            continue
+        comp[start] = label
+        stack = [start]
+        while stack:
+            c = stack.pop()
+            x, y = c % width, c // width
+            for nx, ny in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
+                if 0 <= nx < width and 0 <= ny < height and rows[ny][nx] in ".GS":
+                    n = ny * width + nx
+                    if comp[n] < 0:
+                        comp[n] = label
+                        stack.append(n)
+        label += 1
+    return comp
+
+
+def scenario(name, map_path, agents, work, seed=1):
+    """Random distinct starts and goals (goal in the start's component), headings
+    uniform over 0/90/180/270. Written here, not by `mawpf gen`, because gen computes
+    every c*_i (2,000 tables of 32 MB on the large map); optimal_length is 0."""
+    scen = os.path.join(work, f"{name}-{agents}.scen")
+    if os.path.exists(scen):
+        return scen
+    width, height, rows = read_map(map_path)
+    comp = components(width, height, rows)
+    rng = random.Random(seed)
+    cells = [c for c in range(width * height) if comp[c] >= 0]
+    starts = rng.sample(cells, agents)
+    by_comp = {}
+    for c in cells:
+        by_comp.setdefault(comp[c], []).append(c)
+    for pool in by_comp.values():
+        rng.shuffle(pool)
+    used = {k: 0 for k in by_comp}
+    with open(scen, "w") as f:
+        f.write("version 1\n")
+        for s in starts:
+            k = comp[s]
+            g = by_comp[k][used[k]]
+            used[k] += 1
+            f.write(f"0\t{os.path.basename(map_path)}\t{width}\t{height}\t{s % width}\t{s // width}\t"
+                    f"{g % width}\t{g // width}\t0\t{90 * rng.randrange(4)}\t{90 * rng.randrange(4)}\n")
+    return scen
+
+
+def timed_solve(mawpf, map_path, scen, agents, solver, limit, out):
+    if os.path.exists(out):
+        os.remove(out)
+    cmd = ["/usr/bin/time", "-v", mawpf, "solve", "-m", map_path, "-i", scen, "-N", str(agents),
+           "--solver", solver, "-t", str(limit), "-o", out]
+    start = time.monotonic()
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    outer_wall = time.monotonic() - start
+    wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", proc.stderr)
+    seconds = outer_wall
+    if wall:
+        h = int(wall.group(1) or 0)
+        seconds = h * 3600 + int(wall.group(2)) * 60 + float(wall.group(3))
+    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr)
+    keys = {}
+    if os.path.exists(out):
+        with open(out) as f:
+            for line in f:
+                if line.startswith("solution="):
+                    break
+                k, _, v = line.rstrip("\n").partition("=")
+                keys[k] = v
+    return {
+        "wall": seconds, "rc": proc.returncode, "rss_mb": int(rss.group(1)) / 1024 if rss else float("nan"),
+        "written": bool(keys), "keys": keys,
+        "stderr": [l for l in proc.stderr.splitlines() if l.startswith("error")],
+    }
+
+
+def validates(mawpf, map_path, scen, out):
+    proc = subprocess.run([mawpf, "validate", "-m", map_path, out, "-i", scen], capture_output=True, text=True)
+    return proc.returncode == 0
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--mawpf", required=True)
+    p.add_argument("--maps", default=os.path.join(HERE, "..", "..", "shared", "maps"))
+    p.add_argument("--work", default="/tmp/mawpf-time-limit")
+    p.add_argument("--solvers", default="lacam,pibt,pp,lns2")
+    p.add_argument("--limits", default="0.01,1,3")
+    p.add_argument("--instances", default="all", help="comma-separated names, or all")
+    a = p.parse_args()
+    os.makedirs(a.work, exist_ok=True)
+    print("| solver | map | agents | -t (s) | wall - limit (ms) | read_time (ms) | beyond reading (ms) "
+          "| peak RSS (MB) | status | soc_lb_exact | file written | valid | exit |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    worst = 0.0
+    for name, map_path, agents in instances(a.maps, a.work):
+        if a.instances != "all" and name not in a.instances.split(","):
+            continue
+        scen = scenario(name, map_path, agents, a.work)
+        for solver in a.solvers.split(","):
+            for limit in [float(x) for x in a.limits.split(",")]:
+                out = os.path.join(a.work, f"{name}-{solver}-{limit}.txt")
+                r = timed_solve(a.mawpf, map_path, scen, agents, solver, limit, out)
+                read_ms = float(r["keys"].get("read_time", "nan"))
+                over_ms = (r["wall"] - limit) * 1000
+                beyond = over_ms - read_ms
+                worst = max(worst, beyond) if beyond == beyond else worst
+                valid = validates(a.mawpf, map_path, scen, out) if r["written"] else False
+                print(f"| {solver} | {name} | {agents} | {limit:g} | {over_ms:.0f} | {read_ms:.0f} | {beyond:.0f} "
+                      f"| {r['rss_mb']:.0f} | {r['keys'].get('status', '-')} | {r['keys'].get('soc_lb_exact', '1')} "
+                      f"| {'yes' if r['written'] else 'NO'} | {'yes' if valid else 'NO'} | {r['rc']} |", flush=True)
+                for line in r["stderr"]:
+                    print(f"<!-- {solver} {name} {limit}: {line} -->")
+    print(f"\nworst overshoot beyond reading: {worst:.0f} ms")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,45 @@
+#include "cli/cli_numbers.hpp"
+
+#include <cstdio>
+
+#include "mawpf/io/text.hpp"
+
+namespace mawpf::cli {
+
+CLI::Validator strict_int(long long lo, long long hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const auto value = parse_int64(text);
+        if (!value || *value < lo || *value > hi) return "must be a decimal integer in " + range + ", got " + quote(text);
+        text = std::to_string(*value);
+        return {};
+      },
+      "INT in " + range);
+}
+
+CLI::Validator strict_seed() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto value = parse_uint64(text);
+        if (!value) return "must be a decimal integer in [0, 18446744073709551615], got " + quote(text);
+        text = std::to_string(*value);
+        return {};
+      },
+      "UINT64");
+}
+
+CLI::Validator strict_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto value = parse_double(text);
+        if (!value || !(*value > 0)) return "must be a finite number of seconds > 0, got " + quote(text);
+        char canonical[40];
+        std::snprintf(canonical, sizeof canonical, "%.17g", *value);
+        text = canonical;
+        return {};
+      },
+      "SECONDS > 0");
+}
+
+}  // namespace mawpf::cli

@@ -1,0 +1,18 @@
+#pragma once
+// Strict numeric flags (issue 11): CLI11 transforms that judge a flag's text
+// with the readers' own parsers (decimal only, in range, finite) and hand
+// CLI11 a canonical decimal, so that CLI11's own conversion (which reads
+// "010" as octal and "0x10" as hex) never sees anything else. The error line
+// quotes at most kMaxQuoted characters of the text.
+#include <CLI/CLI.hpp>
+
+namespace mawpf::cli {
+
+// A decimal integer in [lo, hi].
+CLI::Validator strict_int(long long lo, long long hi);
+// A 64-bit unsigned decimal (seeds): no sign, no exponent, at most 2^64 - 1.
+CLI::Validator strict_seed();
+// A finite number of seconds > 0 (-t): "inf", "1e309" and "nan" are refused.
+CLI::Validator strict_seconds();
+
+}  // namespace mawpf::cli
