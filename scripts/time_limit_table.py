@@ -4,16 +4,17 @@ and 3 on warehouse-20-40-10-2-2 (1,600 agents), random-64-64-20 (600) and a
 generated 1024 x 1024 map (2,000 agents; scripts/make_large_map.py). For each
 run: wall time minus the limit, the reading time (the result's read_time),
 the overshoot beyond reading (wall - limit - read_time, the promise is
-<= 100 ms), peak RSS (/usr/bin/time -v), status, whether the file was written
+<= 100 ms; median and max of --repeats runs), peak RSS (/usr/bin/time -v), status, whether the file was written
 and whether `mawpf validate` accepts it. Prints a Markdown table.
 
 usage: time_limit_table.py --mawpf build/mawpf [--maps ../shared/maps] [--work /tmp/mawpf-tl]
-                           [--solvers lacam,pibt,pp,lns2] [--limits 0.01,1,3] [--instances all]
+                           [--solvers lacam,pibt,pp,lns2] [--limits 0.01,1,3] [--instances all] [--repeats 3]
 """
 import argparse
 import os
 import random
 import re
+import statistics
 import subprocess
 import sys
 import time
@@ -133,32 +134,41 @@ def main():
     p.add_argument("--solvers", default="lacam,pibt,pp,lns2")
     p.add_argument("--limits", default="0.01,1,3")
     p.add_argument("--instances", default="all", help="comma-separated names, or all")
+    p.add_argument("--repeats", type=int, default=3, help="runs per row (median and max shown)")
     a = p.parse_args()
     os.makedirs(a.work, exist_ok=True)
-    print("| solver | map | agents | -t (s) | wall - limit (ms) | read_time (ms) | beyond reading (ms) "
+    print("| solver | map | agents | -t (s) | wall - limit (ms) | read_time (ms) | beyond reading (ms), median / max "
           "| peak RSS (MB) | status | soc_lb_exact | file written | valid | exit |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    worst = 0.0
+    worst = -1e9
     for name, map_path, agents in instances(a.maps, a.work):
         if a.instances != "all" and name not in a.instances.split(","):
             continue
         scen = scenario(name, map_path, agents, a.work)
         for solver in a.solvers.split(","):
             for limit in [float(x) for x in a.limits.split(",")]:
-                out = os.path.join(a.work, f"{name}-{solver}-{limit}.txt")
-                r = timed_solve(a.mawpf, map_path, scen, agents, solver, limit, out)
-                read_ms = float(r["keys"].get("read_time", "nan"))
-                over_ms = (r["wall"] - limit) * 1000
-                beyond = over_ms - read_ms
-                worst = max(worst, beyond) if beyond == beyond else worst
-                valid = validates(a.mawpf, map_path, scen, out) if r["written"] else False
-                print(f"| {solver} | {name} | {agents} | {limit:g} | {over_ms:.0f} | {read_ms:.0f} | {beyond:.0f} "
-                      f"| {r['rss_mb']:.0f} | {r['keys'].get('status', '-')} | {r['keys'].get('soc_lb_exact', '1')} "
-                      f"| {'yes' if r['written'] else 'NO'} | {'yes' if valid else 'NO'} | {r['rc']} |", flush=True)
-                for line in r["stderr"]:
-                    print(f"<!-- {solver} {name} {limit}: {line} -->")
-    print(f"\nworst overshoot beyond reading: {worst:.0f} ms")
-
+                runs = []
+                for rep in range(a.repeats):
+                    out = os.path.join(a.work, f"{name}-{solver}-{limit}-{rep}.txt")
+                    r = timed_solve(a.mawpf, map_path, scen, agents, solver, limit, out)
+                    r["read_ms"] = float(r["keys"].get("read_time", "nan"))
+                    r["over_ms"] = (r["wall"] - limit) * 1000
+                    r["beyond"] = r["over_ms"] - r["read_ms"]
+                    r["valid"] = validates(a.mawpf, map_path, scen, out) if r["written"] else False
+                    runs.append(r)
+                    for line in r["stderr"]:
+                        print(f"<!-- {solver} {name} {limit}: {line} -->")
+                med = lambda key: statistics.median(x[key] for x in runs)
+                beyond_max = max(x["beyond"] for x in runs)
+                worst = max(worst, beyond_max)
+                status = "/".join(sorted({x["keys"].get("status", "-") for x in runs}))
+                exact = "/".join(sorted({x["keys"].get("soc_lb_exact", "1") for x in runs}))
+                print(f"| {solver} | {name} | {agents} | {limit:g} | {med('over_ms'):.0f} | {med('read_ms'):.0f} "
+                      f"| {med('beyond'):.0f} / {beyond_max:.0f} | {max(x['rss_mb'] for x in runs):.0f} | {status} "
+                      f"| {exact} | {'yes' if all(x['written'] for x in runs) else 'NO'} "
+                      f"| {'yes' if all(x['valid'] for x in runs) else 'NO'} "
+                      f"| {'/'.join(sorted({str(x['rc']) for x in runs}))} |", flush=True)
+    print(f"\nruns per row: {a.repeats}; worst overshoot beyond reading: {worst:.0f} ms")
 
 if __name__ == "__main__":
     main()

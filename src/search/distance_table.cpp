@@ -1,20 +1,26 @@
 #include "mawpf/search/distance_table.hpp"
 
+#include <new>
+
 #include "search/index_threads.hpp"
 
 namespace mawpf {
 
 DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal)
-    : model_(&model), goal_(goal), dist_(model.num_states(), kUnreachable) {
+    : model_(&model),
+      goal_(goal),
+      label_(static_cast<std::uint16_t*>(std::calloc(model.num_states(), sizeof(std::uint16_t)))),
+      size_(model.num_states()) {
+  if (!label_) throw std::bad_alloc();
   const std::uint32_t g = model.index(goal);
-  dist_[g] = 0;
+  label_[g] = 1;
   frontier_.push_back(g);
 }
 
 void DistanceTable::expand_one() {
   const std::uint32_t current = frontier_.front();
   frontier_.pop_front();
-  const auto next_dist = static_cast<std::uint16_t>(dist_[current] + 1);
+  const auto next_label = static_cast<std::uint16_t>(label_[current] + 1);
   // The hot loop of every table: predecessors straight from the dense index,
   // without building AgentStates (same transitions as for_each_predecessor).
   const int per_cell = model_->states_per_cell();
@@ -26,8 +32,8 @@ void DistanceTable::expand_one() {
       from_cell -= p.move * model_->delta(p.direction);
     }
     const std::uint32_t prev = static_cast<std::uint32_t>(model_->passable_index(from_cell)) * per_cell + p.local;
-    if (dist_[prev] != kUnreachable) continue;
-    dist_[prev] = next_dist;
+    if (label_[prev] != 0) continue;
+    label_[prev] = next_label;
     frontier_.push_back(prev);
   }
   if (frontier_.empty()) frontier_.shrink_to_fit();
@@ -35,8 +41,8 @@ void DistanceTable::expand_one() {
 
 std::uint16_t DistanceTable::get_index(std::uint32_t index) {
   // Distances are final once assigned (BFS layers), so stop as soon as set.
-  while (dist_[index] == kUnreachable && !is_complete()) expand_one();
-  return dist_[index];
+  while (label_[index] == 0 && !is_complete()) expand_one();
+  return label_[index] == 0 ? kUnreachable : static_cast<std::uint16_t>(label_[index] - 1);
 }
 
 std::uint16_t DistanceTable::get(const AgentState& s) {
@@ -47,11 +53,11 @@ std::uint16_t DistanceTable::get(const AgentState& s) {
 std::optional<std::uint16_t> DistanceTable::get_within(const AgentState& s, const Deadline& deadline) {
   if (!model_->is_valid_state(s)) return kUnreachable;
   const std::uint32_t index = model_->index(s);
-  while (dist_[index] == kUnreachable && !is_complete()) {
+  while (label_[index] == 0 && !is_complete()) {
     if (deadline.expired()) return std::nullopt;
-    for (int k = 0; k < kDeadlineStride && dist_[index] == kUnreachable && !is_complete(); ++k) expand_one();
+    for (int k = 0; k < kDeadlineStride && label_[index] == 0 && !is_complete(); ++k) expand_one();
   }
-  return dist_[index];
+  return label_[index] == 0 ? kUnreachable : static_cast<std::uint16_t>(label_[index] - 1);
 }
 
 void DistanceTable::complete() {
@@ -59,7 +65,7 @@ void DistanceTable::complete() {
 }
 
 std::size_t DistanceTable::bytes() const {
-  return dist_.capacity() * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t);
+  return size_ * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t);
 }
 
 DistanceTables::DistanceTables(const Instance& instance)

@@ -4,10 +4,12 @@
 // is lazy: it runs only as far as the queried states need, and resumes later.
 //
 // Memory: one uint16_t per state of the dense state index (passable cells x
-// states per cell), i.e. 2 bytes per state, plus the BFS frontier, which is
+// states per cell), i.e. 2 bytes per state (address space; pages become
+// resident as the search reaches them), plus the BFS frontier, which is
 // released when the search completes. 1000 agents on warehouse-20-40-10-2-2
 // (620,096 states at Vmax=2, Trot=2) cost 1000 x 1.24 MB = 1.24 GB.
 #include <cstdint>
+#include <cstdlib>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -45,7 +47,16 @@ class DistanceTable {
 
   const MotionModel* model_;
   AgentState goal_;
-  std::vector<std::uint16_t> dist_;
+  // Label per state: distance + 1, 0 = not reached yet. Zero means "not
+  // reached" so that the table comes from calloc: fresh zero pages that are
+  // touched only as the search reaches them, instead of a memset of the
+  // whole table before the first deadline check (27 MB per agent on a
+  // 1024 x 1024 map).
+  struct FreeDeleter {
+    void operator()(std::uint16_t* p) const { std::free(p); }
+  };
+  std::unique_ptr<std::uint16_t[], FreeDeleter> label_;
+  std::size_t size_ = 0;
   // A deque frees its blocks as they drain, so the queue stays the size of
   // the BFS frontier, not of the table (a vector with a head index measured
   // no faster under callgrind).

@@ -11,39 +11,59 @@ std::size_t CandidateSet::bytes() const {
          first_of.capacity() + firsts.capacity() * sizeof(AgentState);
 }
 
+namespace {
+
+// Grows `v` to `n` value-initialised elements in slices of 2^18, checking the
+// deadline between slices: the first touch of a fresh page is what costs
+// (over a second per 100 MB on a loaded virtual machine), so one big
+// resize() is not interruptible. reserve() only maps address space.
+template <class T>
+bool grow_within(std::vector<T>& v, std::size_t n, const Deadline* deadline) {
+  v.reserve(n);
+  while (v.size() < n) {
+    if (deadline && deadline->expired()) return false;
+    v.resize(std::min(n, v.size() + (std::size_t{1} << 18)));
+  }
+  return true;
+}
+
+}  // namespace
+
 HorizonPaths::HorizonPaths(const MotionModel& model, int horizon, bool prune,
                            std::size_t max_cache_bytes, const Deadline* deadline)
     : model_(&model), horizon_(horizon), prune_(prune), max_cache_bytes_(max_cache_bytes) {
   if (horizon < 1 || horizon > 32) throw std::invalid_argument("horizon must be in [1, 32]");
   if (!build_successor_graph(deadline)) return;  // ready_ stays false
-  cache_.resize(model.num_states());
-  slot_.assign(model.num_states(), 0);
-  stamp_.assign(model.num_states(), 0);
-  ready_ = !(deadline && deadline->expired());
+  const std::size_t n = model.num_states();
+  ready_ = grow_within(cache_, n, deadline) && grow_within(slot_, n, deadline) && grow_within(stamp_, n, deadline);
 }
 
 bool HorizonPaths::build_successor_graph(const Deadline* deadline) {
-  // Checked every 16,384 states (about a millisecond).
+  // Checked every 16,384 states (well under a millisecond); arrays grow as
+  // they are filled, so page faults are spread between the checks.
   const auto expired = [&](std::uint32_t k) { return (k & 16383) == 0 && deadline && deadline->expired(); };
   const auto n = static_cast<std::uint32_t>(model_->num_states());
-  state_of_.resize(n);
-  dead_.resize(n);
+  state_of_.reserve(n);
+  dead_.reserve(n);
   for (std::uint32_t k = 0; k < n; ++k) {
     if (expired(k)) return false;
-    state_of_[k] = model_->state_at(k);
-    dead_[k] = model_->stop_path_is_free(state_of_[k]) ? 0 : 1;
+    state_of_.push_back(model_->state_at(k));
+    dead_.push_back(model_->stop_path_is_free(state_of_[k]) ? 0 : 1);
   }
-  succ_begin_.assign(n + 1, 0);
+  succ_begin_.reserve(std::size_t{n} + 1);
+  // At most 6 successors per state (at rest: stay and two rotations, each with
+  // or without accelerating); address space only, pages are touched as filled.
+  succ_.reserve(std::size_t{n} * 6);
   for (std::uint32_t k = 0; k < n; ++k) {
     if (expired(k)) return false;
-    succ_begin_[k] = static_cast<std::uint32_t>(succ_.size());
+    succ_begin_.push_back(static_cast<std::uint32_t>(succ_.size()));
     if (dead_[k]) continue;  // nothing continues from a dead end
     model_->for_each_successor(state_of_[k], [&](const AgentState& next) {
       const std::uint32_t idx = model_->index(next);
       if (!dead_[idx]) succ_.push_back(idx);
     });
   }
-  succ_begin_[n] = static_cast<std::uint32_t>(succ_.size());
+  succ_begin_.push_back(static_cast<std::uint32_t>(succ_.size()));
   return true;
 }
 

@@ -1,5 +1,6 @@
 #include "solvers/pibt/horizon_reservation.hpp"
 
+#include <new>
 #include <stdexcept>
 
 namespace mawpf {
@@ -11,12 +12,13 @@ HorizonReservation::HorizonReservation(const MotionModel& model, int horizon)
       allow_(model.params().follower == FollowerMode::kAllow) {
   if (horizon < 1) throw std::invalid_argument("horizon must be positive");
   const std::size_t layers = static_cast<std::size_t>(allow_ ? 2 * horizon : horizon);
-  layers_.assign(layers * cells_, -1);
+  layers_.reset(static_cast<std::int32_t*>(std::calloc(layers * cells_, sizeof(std::int32_t))));
+  if (!layers_) throw std::bad_alloc();
 }
 
 bool HorizonReservation::step_collides_forbid(int t, const AgentState& from) const {
   bool hit = false;
-  sweep(from, [&](int c) { hit = hit || layers_[occupied_at(t, c)] >= 0; });
+  sweep(from, [&](int c) { hit = hit || at_slot(occupied_at(t, c)) >= 0; });
   return hit;
 }
 
@@ -25,14 +27,14 @@ bool HorizonReservation::step_collides_allow(int t, const AgentState& from, cons
   const bool moved = from.cell != to.cell;
   entered(from, to, [&](int c) {
     if (hit) return;
-    if (layers_[occupied_at(t, c)] >= 0) {
+    if (at_slot(occupied_at(t, c)) >= 0) {
       hit = true;  // both enter c
       return;
     }
     if (!moved) return;
     // Swap: the agent that starts at c enters our start cell.
-    const std::int32_t j = layers_[origin_at(t, c)];
-    hit = j >= 0 && layers_[occupied_at(t, from.cell)] == j;
+    const std::int32_t j = at_slot(origin_at(t, c));
+    hit = j >= 0 && at_slot(occupied_at(t, from.cell)) == j;
   });
   return hit;
 }
@@ -67,7 +69,7 @@ void HorizonReservation::reserve(int agent, const AgentState& start, std::span<c
 
 void HorizonReservation::undo(std::size_t mark) {
   while (touched_.size() > mark) {
-    layers_[touched_.back()] = -1;
+    layers_[touched_.back()] = 0;  // free (~-1)
     touched_.pop_back();
   }
 }

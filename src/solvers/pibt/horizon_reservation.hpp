@@ -11,6 +11,8 @@
 //    when it does not change cell), `origin_[t][c]` = the agent at c when
 //    step t begins; a swap is p_j in Entered_i and p_i in Entered_j.
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -72,8 +74,13 @@ class HorizonReservation {
   }
   bool step_collides_forbid(int t, const AgentState& from) const;
   bool step_collides_allow(int t, const AgentState& from, const AgentState& to) const;
+  // The agent at a slot, -1 when free. Slots store ~agent, so that a free
+  // slot is 0 and the layers come from calloc: untouched zero pages instead
+  // of a memset of L x cells ints before the solver's first deadline check
+  // (25 MB on a 1024 x 1024 map).
+  std::int32_t at_slot(std::size_t at) const { return ~layers_[at]; }
   void set(std::size_t at, int agent) {
-    layers_[at] = agent;
+    layers_[at] = ~agent;
     touched_.push_back(static_cast<std::uint32_t>(at));
   }
   std::size_t occupied_at(int t, int cell) const {
@@ -88,7 +95,10 @@ class HorizonReservation {
   int cells_;
   bool allow_;
   // Layer t (0..L-1): forbid swept / allow entered; allow only: layer L+t = origin.
-  std::vector<std::int32_t> layers_;
+  struct FreeDeleter {
+    void operator()(std::int32_t* p) const { std::free(p); }
+  };
+  std::unique_ptr<std::int32_t[], FreeDeleter> layers_;
   std::vector<std::uint32_t> touched_;
 };
 
