@@ -3,6 +3,7 @@
 #include <numeric>
 #include <memory>
 #include <set>
+#include <string_view>
 #include <vector>
 
 #include "cli/cli_common.hpp"
@@ -26,6 +27,7 @@ struct SolveFlags {
   std::size_t mem_limit_mb = 0;  // 0: no budget
   std::uint64_t seed = 0;
   int verbosity = 0;
+  int threads = default_threads();
   ModelFlags model;
   FileFlags files;
   SolverParams params;
@@ -108,15 +110,14 @@ ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const
   return file;
 }
 
-// LB: the solver's own figure when it reports one (every solver of this
-// build has the start distances in its tables already), else computed here
-// within what is left of the time limit (SPEC 6: a smaller valid bound,
-// soc_lb_exact=0, where the exact one does not fit).
-LowerBound compute_lower_bound(const Instance& instance, const Stats& stats, const Deadline& deadline) {
-  if (const std::string* reported = stats.find("soc_lb")) {
-    return LowerBound{std::stoll(*reported), true, instance.num_agents(), false};
-  }
-  return lower_bound_within(instance, deadline, 2);
+// LB: the solver's own figure when it reports one (every solver reports it
+// once its tables are warm), else computed here within what is left of the
+// time limit, on --threads threads with at most that many tables alive
+// (SPEC 6: a smaller valid bound, soc_lb_exact=0, where the exact one does not fit).
+LowerBound compute_lower_bound(const Instance& instance, const Result& result, const Deadline& deadline,
+                               int threads) {
+  if (result.soc_lb) return LowerBound{*result.soc_lb, result.soc_lb_exact, instance.num_agents(), false};
+  return lower_bound_within(instance, deadline, threads);
 }
 
 int run_solve(const SolveFlags& f, Streams io) {
@@ -131,10 +132,16 @@ int run_solve(const SolveFlags& f, Streams io) {
 
   const double read_time_ms = reading.elapsed_ms();
   auto memory = f.mem_limit_mb > 0 ? std::make_shared<MemoryWatch>(f.mem_limit_mb << 20) : nullptr;
-  SolveOptions options{Deadline(f.seconds * 1000.0, memory), f.seed, f.verbosity, f.params};
+  SolveOptions options;
+  options.deadline = Deadline(f.seconds * 1000.0, memory);
+  options.seed = f.seed;
+  options.verbosity = f.verbosity;
+  options.params = f.params;
   options.params.pibt.prune = !f.no_prune;
   options.params.pibt.division_sort = !f.no_division_sort;
   options.params.pibt.variant = f.pibt_variant == "classic" ? PibtVariant::kClassic : PibtVariant::kMultiStep;
+  options.threads = f.threads;
+  options.log = [&io](std::string_view line) { io.err << line << "\n"; };
   Result result = solve(f.solver, instance, options);
   // A run stopped by the budget reports it (solvers see an expired deadline).
   if (result.status != SolveStatus::kSolved && options.deadline.memory_exceeded()) {
@@ -153,7 +160,7 @@ int run_solve(const SolveFlags& f, Streams io) {
       result.plan.clear();
     }
   }
-  const LowerBound lower_bound = compute_lower_bound(instance, result.stats, options.deadline);
+  const LowerBound lower_bound = compute_lower_bound(instance, result, options.deadline, options.threads);
   ResultFile file = make_result_file(instance, f, result, comp_time_ms, lower_bound.value);
   std::vector<std::pair<std::string, std::string>> extra = {
       {"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}, {"scen_file", f.scen}};
@@ -163,9 +170,7 @@ int run_solve(const SolveFlags& f, Streams io) {
   }
   extra.push_back({"read_time", format_milliseconds(read_time_ms)});
   if (self_check != "ok") extra.push_back({"self_check", self_check});
-  for (const auto& kv : result.stats.entries()) {
-    if (kv.first != "soc_lb") extra.push_back(kv);
-  }
+  for (const auto& kv : result.stats.entries()) extra.push_back(kv);
   write_text_file(f.output, format_result(file, *grid, extra), {f.map, f.scen});
   if (f.verbosity >= 1) {
     io.out << "solver=" << f.solver << " status=" << to_string(result.status) << " soc=" << file.soc
@@ -209,6 +214,9 @@ Action add_solve(CLI::App& app) {
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")
       ->capture_default_str()
       ->transform(strict_int(0, 9));
+  app.add_option("--threads", f.threads, "threads for the distance tables (default: all cores)")
+      ->capture_default_str()
+      ->transform(strict_int(1, 1024));
   add_file_flags(app, f.files);
   add_solver_flags(app, f);
   return [flags](Streams io) { return run_solve(*flags, io); };
