@@ -17,7 +17,8 @@ if ! command -v clang++ >/dev/null 2>&1; then
   echo "fuzz: clang++ not found, fuzzing skipped (apt-get install clang)"
   exit 0
 fi
-DIR=${FUZZ_BUILD_DIR:-build-fuzz}
+# Absolute: the CLI harness changes its working folder, libFuzzer writes the corpus later.
+DIR=$(realpath -m "${FUZZ_BUILD_DIR:-build-fuzz}")
 CXX=clang++ cmake -S . -B "$DIR" -DMAWPF_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAWPF_BUILD_TESTS=OFF \
   -DMAWPF_BUILD_BENCH=OFF >/dev/null
 cmake --build "$DIR" -j "$(nproc)" --target mawpf "${HARNESSES[@]}"
