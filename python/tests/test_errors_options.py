@@ -49,8 +49,6 @@ def test_wrong_options_raise_as_in_the_cli(maps, scen_dir, tmp_path, binary):
     cases = [
         ({"solver": "pp", "horizon": 3}, ["--solver", "pp", "--horizon", "3"]),
         ({"solver": "astar"}, ["--solver", "astar"]),
-        ({"vmax": 0}, ["--vmax", "0"]),
-        ({"time_limit": -1}, ["-t", "-1"]),
     ]
     for options, flags in cases:
         with pytest.raises(ValueError) as err:
@@ -58,8 +56,10 @@ def test_wrong_options_raise_as_in_the_cli(maps, scen_dir, tmp_path, binary):
         assert str(err.value) == cli_error(binary, *base, *flags), options
     # Parse errors: the CLI adds "(see mawpf --help)", the module does not.
     # Keywords become "--name=value" flags.
+    # Strict number checks (--vmax, -t) are parse errors too.
     for options, flags in [({"horizon": 99}, ["--horizon=99"]), ({"follower": "maybe"}, ["--follower=maybe"]),
-                           ({"no_such_option": 1}, ["--no-such-option=1"])]:
+                           ({"no_such_option": 1}, ["--no-such-option=1"]), ({"vmax": 0}, ["--vmax", "0"]),
+                           ({"time_limit": -1}, ["-t", "-1"])]:
         with pytest.raises(ValueError) as err:
             mawpf.solve(map_path, scen, 5, **options)
         assert str(err.value) + " (see mawpf --help)" == cli_error(binary, *base, *flags), options

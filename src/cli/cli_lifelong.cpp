@@ -8,6 +8,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/cli_internal.hpp"
+#include "mawpf/io/file_safety.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
 #include "mawpf/io/tasks.hpp"
@@ -27,8 +28,9 @@ struct GenTasksFlags {
 
 int run_gen_tasks(const GenTasksFlags& f, Streams io) {
   if (f.count < 1) throw UsageError("--count must be at least 1");
+  refuse_output_over_input(f.output, {f.map});
   auto grid = load_shared_map(f.map);
-  write_text_file(f.output, format_tasks(*grid, generate_tasks(*grid, f.count, f.seed)));
+  write_text_file(f.output, format_tasks(*grid, generate_tasks(*grid, f.count, f.seed)), {f.map});
   io.out << "wrote " << f.count << " tasks to " << f.output << "\n";
   return 0;
 }
@@ -142,8 +144,9 @@ void check_flags(const LifelongFlags& f) {
 int run_lifelong(const LifelongFlags& f, Streams io) {
   check_flags(f);
   const ModelParams params = f.model.to_params();
+  refuse_output_over_input(f.output, {f.map, f.scen, f.tasks});  // before any work
   auto grid = load_shared_map(f.map);
-  Instance instance = build_instance(grid, load_scenario(f.scen), f.agents, params, f.seed);
+  Instance instance = build_instance(grid, load_scenario_file(f.scen), f.agents, params, f.seed);
   instance.map_file = f.map;
   const TaskList tasks = load_tasks(f.tasks, *grid);
   const Deadline clock;
@@ -173,7 +176,7 @@ int run_lifelong(const LifelongFlags& f, Streams io) {
     keys.push_back({"self_check", check.violation->message});
   }
   if (file.solved) file.plan = std::move(r.plan);
-  write_text_file(f.output, format_result(file, *grid, keys));
+  write_text_file(f.output, format_result(file, *grid, keys), {f.map, f.scen, f.tasks});
   if (f.verbosity >= 1) {
     io.out << "lifelong: steps=" << keys[0].second << " tasks_finished=" << r.tasks_finished
            << " throughput=" << keys[2].second << " mean_step_ms=" << keys[4].second

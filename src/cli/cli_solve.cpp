@@ -8,8 +8,10 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/cli_internal.hpp"
+#include "cli/cli_numbers.hpp"
 #include "cli/cli_solve.hpp"
-#include "mawpf/search/distance_table.hpp"
+#include "mawpf/io/text.hpp"
+#include "mawpf/search/lower_bound.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
 #include "mawpf/solvers/registry.hpp"
@@ -27,14 +29,14 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        {"pp"});
   bind(app.add_option("--horizon", f.params.pibt.horizon, "pibt/lacam: horizon L of PIBT for MAWPF")
            ->capture_default_str()
-           ->check(CLI::Range(1, 32)),
+           ->transform(strict_int(1, 32)),
        pibt_like);
   bind(app.add_flag("--no-prune", f.no_prune, "pibt/lacam: keep all candidate paths"), pibt_like);
   bind(app.add_flag("--no-division-sort", f.no_division_sort, "pibt/lacam: sort all candidates at once"),
        pibt_like);
   bind(app.add_option("--sort-k", f.params.pibt.sort_k, "pibt/lacam: K of division sort")
            ->capture_default_str()
-           ->check(CLI::Range(1, 1 << 20)),
+           ->transform(strict_int(1, 1 << 20)),
        pibt_like);
   bind(app.add_option("--pibt-variant", f.pibt_variant, "pibt/lacam: multistep (paper) or classic (one step)")
            ->capture_default_str()
@@ -77,7 +79,7 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        {"lns2"});
   bind(app.add_option("--neighbor-size", f.params.lns2.neighbor_size, "lns2: agents replanned per iteration")
            ->capture_default_str()
-           ->check(CLI::Range(1, 1 << 20)),
+           ->transform(strict_int(1, 1 << 20)),
        {"lns2"});
   bind(app.add_flag("--refine", f.params.lns2.refine,
                     "lns2: after the first solution, improve sum-of-costs until the time limit"),
@@ -91,7 +93,7 @@ void check_solve_flags(const SolveFlags& f) {
   if (std::find(names.begin(), names.end(), f.solver) == names.end()) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw UsageError("--solver: unknown solver '" + f.solver + "' (this build has: " + list + ")");
+    throw UsageError("--solver: unknown solver " + quote(f.solver) + " (this build has: " + list + ")");
   }
   for (const auto& [opt, solvers] : f.solver_flags) {
     if (opt->count() > 0 && !solvers.count(f.solver)) {
@@ -133,28 +135,31 @@ ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const
 }
 
 // LB: the solver's own figure when it reports one (every solver reports it
-// once its tables are warm), else (deadline or unreachable goal before that)
-// computed here on --threads threads with at most that many tables alive.
-long long compute_lower_bound(const Instance& instance, const Result& result, int threads) {
-  if (result.soc_lb) return *result.soc_lb;
-  const std::vector<int> distances = start_distances_low_memory(instance, threads);
-  return std::accumulate(distances.begin(), distances.end(), 0LL);
+// once its tables are warm), else computed here within what is left of the
+// time limit, on --threads threads with at most that many tables alive
+// (SPEC 6: a smaller valid bound, soc_lb_exact=0, where the exact one does not fit).
+LowerBound compute_lower_bound(const Instance& instance, const Result& result, const Deadline& deadline,
+                               int threads) {
+  if (result.soc_lb) return LowerBound{*result.soc_lb, result.soc_lb_exact, instance.num_agents(), false};
+  return lower_bound_within(instance, deadline, threads);
 }
 
 }  // namespace
 
 Instance load_solve_instance(const SolveFlags& f) {
   const ModelParams params = f.model.to_params();
-  auto grid = load_shared_map(f.map);
-  const Scenario scenario = load_scenario(f.scen);
+  refuse_output_over_input(f.output, {f.map, f.scen});  // before any work
+  auto grid = load_shared_map(f.map, f.files);
+  const Scenario scenario = load_scenario_file(f.scen, f.files);
   Instance instance = build_instance(grid, scenario, f.agents, params, f.seed);
   instance.map_file = f.map;
   return instance;
 }
 
 SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostream& log) {
+  auto memory = f.mem_limit_mb > 0 ? std::make_shared<MemoryWatch>(f.mem_limit_mb << 20) : nullptr;
   SolveOptions options;
-  options.deadline = Deadline(f.seconds * 1000.0);
+  options.deadline = Deadline(f.seconds * 1000.0, memory);
   options.seed = f.seed;
   options.verbosity = f.verbosity;
   options.params = f.params;
@@ -167,6 +172,10 @@ SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostrea
   options.threads = f.threads;
   options.log = [&log](std::string_view line) { log << line << "\n"; };
   Result result = solve(f.solver, instance, options);
+  // A run stopped by the budget reports it (solvers see an expired deadline).
+  if (result.status != SolveStatus::kSolved && options.deadline.memory_exceeded()) {
+    result.status = SolveStatus::kMemoryLimit;
+  }
   const double comp_time_ms = options.deadline.elapsed_ms();
 
   // Safety net: a plan that the validator rejects is never written as solved.
@@ -179,13 +188,16 @@ SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostrea
       result.plan.clear();
     }
   }
-  const long long lower_bound = compute_lower_bound(instance, result, options.threads);
-  run.file = make_result_file(instance, f, result, comp_time_ms, lower_bound);
+  const LowerBound lower_bound = compute_lower_bound(instance, result, options.deadline, options.threads);
+  run.file = make_result_file(instance, f, result, comp_time_ms, lower_bound.value);
   run.status = result.status;
   run.extra = {{"status", to_string(result.status)}, {"seed", std::to_string(f.seed)}};
   if (!f.scen.empty()) run.extra.push_back({"scen_file", f.scen});
+  if (!lower_bound.exact) {
+    run.extra.push_back({"soc_lb_exact", "0"});
+    run.extra.push_back({"soc_lb_exact_agents", std::to_string(lower_bound.exact_agents)});
+  }
   if (run.self_check != "ok") run.extra.push_back({"self_check", run.self_check});
-  if (result.soc_lb && !result.soc_lb_exact) run.extra.push_back({"soc_lb_exact", "0"});
   for (const auto& kv : result.stats.entries()) run.extra.push_back(kv);
   return run;
 }
@@ -193,14 +205,17 @@ SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostrea
 namespace {
 
 int run_solve(const SolveFlags& f, Streams io) {
+  const Deadline reading;  // SPEC 7: the limit counts from the end of reading
   check_solve_flags(f);
   const Instance instance = load_solve_instance(f);
-  const SolveRun run = run_solve_on(instance, f, io.err);
+  const double read_time_ms = reading.elapsed_ms();
+  SolveRun run = run_solve_on(instance, f, io.err);
+  run.extra.push_back({"read_time", format_milliseconds(read_time_ms)});
   if (run.self_check != "ok") {
     io.err << "error: solver " << f.solver << " produced an invalid plan: " << run.self_check << "\n";
   }
   const ResultFile& file = run.file;
-  write_text_file(f.output, format_result(file, *instance.grid, run.extra));
+  write_text_file(f.output, format_result(file, *instance.grid, run.extra), {f.map, f.scen});
   if (f.verbosity >= 1) {
     io.out << "solver=" << f.solver << " status=" << to_string(run.status) << " soc=" << file.soc
            << " soc_lb=" << file.soc_lb << " makespan=" << file.makespan << " comp_time=" << file.comp_time_ms
@@ -213,18 +228,32 @@ int run_solve(const SolveFlags& f, Streams io) {
 
 void add_solve_setup_flags(CLI::App& app, SolveFlags& f) {
   app.add_option("--solver", f.solver, "lacam | pibt | pp | lns2")->capture_default_str();
-  app.add_option("-t,--time-limit", f.seconds, "time limit in seconds")->capture_default_str();
+  app.add_option("-t,--time-limit", f.seconds, "time limit in seconds")
+      ->capture_default_str()
+      ->transform(strict_seconds());
+  app.add_option("--mem-limit", f.mem_limit_mb,
+                 "memory budget in MB (resident set): stop with status=memory beyond it (0: none)")
+      ->capture_default_str()
+      ->transform(strict_int(0, 1 << 30));
   app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
-      ->capture_default_str();
-  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")->capture_default_str();
-  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")->capture_default_str();
+      ->capture_default_str()
+      ->transform(strict_seed());
+  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")
+      ->capture_default_str()
+      ->transform(strict_int(1, ModelParams::kMaxVmax));
+  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")
+      ->capture_default_str()
+      ->transform(strict_int(1, ModelParams::kMaxTrot));
   app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
       ->capture_default_str()
       ->check(CLI::IsMember({"forbid", "allow"}));
-  app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")->capture_default_str();
+  app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")
+      ->capture_default_str()
+      ->transform(strict_int(0, 9));
   app.add_option("--threads", f.threads, "threads for the distance tables (default: all cores)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1024));
+      ->transform(strict_int(1, 1024));
+  add_file_flags(app, f.files);
   add_solver_flags(app, f);
 }
 
@@ -233,7 +262,9 @@ Action add_solve(CLI::App& app) {
   SolveFlags& f = *flags;
   app.add_option("-m,--map", f.map, "MovingAI map file")->required();
   app.add_option("-i,--scen", f.scen, "scenario file (MovingAI .scen, optional heading fields)")->required();
-  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")
+      ->required()
+      ->transform(strict_int(1, kMaxAgents));
   app.add_option("-o,--output", f.output, "result file")->capture_default_str();
   add_solve_setup_flags(app, f);
   return [flags](Streams io) { return run_solve(*flags, io); };

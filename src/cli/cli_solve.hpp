@@ -24,10 +24,12 @@ struct SolveFlags {
   std::string anytime_mode = to_string(LacamParams{}.anytime_mode);
   int agents = 0;
   double seconds = 10.0;
+  std::size_t mem_limit_mb = 0;  // 0: no budget
   std::uint64_t seed = 0;
   int verbosity = 0;
   int threads = default_threads();
   ModelFlags model;
+  FileFlags files;
   SolverParams params;
   bool no_prune = false, no_division_sort = false;
   // Flags that belong to some solvers only: giving one to another solver is an error.

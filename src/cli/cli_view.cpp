@@ -21,6 +21,7 @@ namespace {
 
 struct ViewFlags {
   std::string map, result, output = "plan.html", title, tasks;
+  FileFlags files;
 };
 
 // A lifelong result: the steps checked; with --tasks also the finishes,
@@ -42,8 +43,9 @@ ValidationReport check_lifelong(const ViewFlags& f, const Instance& instance, co
 }
 
 int run_view(const ViewFlags& f, Streams io) {
-  auto grid = load_shared_map(f.map);
-  const ResultFile result = load_result(f.result, *grid);
+  refuse_output_over_input(f.output, {f.map, f.result});
+  auto grid = load_shared_map(f.map, f.files);
+  const ResultFile result = load_result_file(f.result, *grid, f.files);
   if (!f.tasks.empty() && !result.lifelong) throw UsageError("--tasks applies to lifelong results only");
   // The page opens for any readable result; the validator's first violation
   // (judged against the result's own starts and goals) is shown on it.
@@ -57,7 +59,8 @@ int run_view(const ViewFlags& f, Streams io) {
                                 ? std::filesystem::path(f.result).filename().string() + " on " +
                                       std::filesystem::path(result.map_file).filename().string()
                                 : f.title;
-  write_text_file(f.output, render_viewer_html(result, *grid, report.violation, title, shown));
+  write_text_file(f.output, render_viewer_html(result, *grid, report.violation, title, shown),
+                  {f.map, f.result});
   io.out << "wrote " << f.output << ": " << result.agents << " agents, "
          << (result.plan.empty() ? std::string("no plan")
                                  : std::to_string(result.plan.size()) + " configurations")
@@ -73,6 +76,7 @@ struct ExportFlags {
   TimedFrame frame;  // --cell-size, --step-time (timed formats only)
   CLI::Option* cell_size = nullptr;
   CLI::Option* step_time = nullptr;
+  FileFlags files;
 };
 
 std::string export_text(const ExportFlags& f, const ResultFile& result, const Grid& grid) {
@@ -90,13 +94,15 @@ int run_export(const ExportFlags& f, Streams io) {
   if (!timed && (f.cell_size->count() > 0 || f.step_time->count() > 0)) {
     throw UsageError("--cell-size and --step-time apply to --format timed-json and timed-csv only");
   }
-  auto grid = load_shared_map(f.map);
-  const ResultFile result = load_result(f.result, *grid);
+  const bool to_stdout = f.output.empty() || f.output == "-";
+  if (!to_stdout) refuse_output_over_input(f.output, {f.map, f.result});
+  auto grid = load_shared_map(f.map, f.files);
+  const ResultFile result = load_result_file(f.result, *grid, f.files);
   const std::string text = export_text(f, result, *grid);
-  if (f.output.empty() || f.output == "-") {
+  if (to_stdout) {
     io.out << text;
   } else {
-    write_text_file(f.output, text);
+    write_text_file(f.output, text, {f.map, f.result});
   }
   return 0;
 }
@@ -110,6 +116,7 @@ Action add_view(CLI::App& app) {
   app.add_option("-o,--output", flags->output, "HTML page to write")->capture_default_str();
   app.add_option("--title", flags->title, "page title (default: result file and map names)");
   app.add_option("--tasks", flags->tasks, "task file of a lifelong result: show each agent's task");
+  add_file_flags(app, flags->files);
   return [flags](Streams io) { return run_view(*flags, io); };
 }
 
@@ -129,6 +136,7 @@ Action add_export(CLI::App& app) {
   flags->step_time = app.add_option("--step-time", flags->frame.step_time, "timed-*: seconds per step")
                          ->capture_default_str()
                          ->check(CLI::PositiveNumber);
+  add_file_flags(app, flags->files);
   return [flags](Streams io) { return run_export(*flags, io); };
 }
 

@@ -1,30 +1,39 @@
 #include "mawpf/search/distance_table.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
+#include <new>
+
+#include "search/index_threads.hpp"
 
 namespace mawpf {
 
 DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal)
-    : model_(&model), goal_(goal), dist_(model.num_states(), kUnreachable) {
+    : model_(&model),
+      goal_(goal),
+      label_(static_cast<std::uint16_t*>(std::calloc(model.num_states(), sizeof(std::uint16_t)))),
+      size_(model.num_states()) {
+  if (!label_) throw std::bad_alloc();
   const std::uint32_t g = model.index(goal);
-  dist_[g] = 0;
+  label_[g] = 1;
   frontier_.push_back(g);
 }
 
 DistanceTable::DistanceTable(const MotionModel& model, AtRestIn goal)
-    : model_(&model), goal_{goal.cell, 0, 0}, dist_(model.num_states(), kUnreachable) {
+    : model_(&model),
+      goal_{goal.cell, 0, 0},
+      label_(static_cast<std::uint16_t*>(std::calloc(model.num_states(), sizeof(std::uint16_t)))),
+      size_(model.num_states()) {
+  if (!label_) throw std::bad_alloc();
   reset(goal);
 }
 
 void DistanceTable::reset(AtRestIn goal) {
   goal_ = AgentState{goal.cell, 0, 0};
-  std::fill(dist_.begin(), dist_.end(), kUnreachable);
+  std::fill(label_.get(), label_.get() + size_, std::uint16_t{0});
   frontier_.clear();
   for (int h = 0; h < model_->num_headings(); ++h) {
     const std::uint32_t g = model_->index(AgentState{goal.cell, static_cast<std::uint8_t>(h), 0});
-    dist_[g] = 0;
+    label_[g] = 1;  // distance 0
     frontier_.push_back(g);
   }
 }
@@ -32,7 +41,7 @@ void DistanceTable::reset(AtRestIn goal) {
 void DistanceTable::expand_one() {
   const std::uint32_t current = frontier_.front();
   frontier_.pop_front();
-  const auto next_dist = static_cast<std::uint16_t>(dist_[current] + 1);
+  const auto next_label = static_cast<std::uint16_t>(label_[current] + 1);
   // The hot loop of every table: predecessors straight from the dense index,
   // without building AgentStates (same transitions as for_each_predecessor).
   const int per_cell = model_->states_per_cell();
@@ -44,8 +53,8 @@ void DistanceTable::expand_one() {
       from_cell -= p.move * model_->delta(p.direction);
     }
     const std::uint32_t prev = static_cast<std::uint32_t>(model_->passable_index(from_cell)) * per_cell + p.local;
-    if (dist_[prev] != kUnreachable) continue;
-    dist_[prev] = next_dist;
+    if (label_[prev] != 0) continue;
+    label_[prev] = next_label;
     frontier_.push_back(prev);
   }
   if (frontier_.empty()) frontier_.shrink_to_fit();
@@ -53,8 +62,8 @@ void DistanceTable::expand_one() {
 
 std::uint16_t DistanceTable::get_index(std::uint32_t index) {
   // Distances are final once assigned (BFS layers), so stop as soon as set.
-  while (dist_[index] == kUnreachable && !is_complete()) expand_one();
-  return dist_[index];
+  while (label_[index] == 0 && !is_complete()) expand_one();
+  return label_[index] == 0 ? kUnreachable : static_cast<std::uint16_t>(label_[index] - 1);
 }
 
 std::uint16_t DistanceTable::get(const AgentState& s) {
@@ -62,12 +71,22 @@ std::uint16_t DistanceTable::get(const AgentState& s) {
   return get_index(model_->index(s));
 }
 
+std::optional<std::uint16_t> DistanceTable::get_within(const AgentState& s, const Deadline& deadline) {
+  if (!model_->is_valid_state(s)) return kUnreachable;
+  const std::uint32_t index = model_->index(s);
+  while (label_[index] == 0 && !is_complete()) {
+    if (deadline.expired()) return std::nullopt;
+    for (int k = 0; k < kDeadlineStride && label_[index] == 0 && !is_complete(); ++k) expand_one();
+  }
+  return label_[index] == 0 ? kUnreachable : static_cast<std::uint16_t>(label_[index] - 1);
+}
+
 void DistanceTable::complete() {
   while (!is_complete()) expand_one();
 }
 
 std::size_t DistanceTable::bytes() const {
-  return dist_.capacity() * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t);
+  return size_ * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t);
 }
 
 DistanceTables::DistanceTables(const Instance& instance)
@@ -91,36 +110,25 @@ long long DistanceTables::lower_bound() {
 }
 
 void DistanceTables::warm_up(int threads, const Deadline& deadline) {
-  std::atomic<int> next{0};
-  // Each table is created by the thread that fills it (one slot of tables_
-  // per agent, never resized: no two threads touch the same element), so
-  // the allocation is spread over the threads and behind the deadline check
-  // (allocating all tables first cost ~0.3 s for 300 agents on
-  // warehouse-10-20-10-2-1 before the first check).
-  auto work = [&] {
-    for (int i = next++; i < instance_->num_agents() && !deadline.expired(); i = next++) {
-      agent(i).get(instance_->starts[i]);
-    }
-  };
-  std::vector<std::jthread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
+  // Each index is taken by one thread only, so tables_[i] is written by one thread.
+  for_each_index_on_threads(
+      instance_->num_agents(), threads,
+      [&](int i) {
+        if (!tables_[i]) tables_[i] = std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i]);
+        tables_[i]->get_within(instance_->starts[i], deadline);
+      },
+      [&] { return !deadline.expired(); });
 }
 
 std::vector<int> start_distances_low_memory(const Instance& instance, int threads) {
   std::vector<int> distances(instance.num_agents(), 0);
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < instance.num_agents(); i = next++) {
-      DistanceTable table(*instance.model, instance.goals[i]);
-      distances[i] = table.get(instance.starts[i]);
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-  }
+  for_each_index_on_threads(
+      instance.num_agents(), threads,
+      [&](int i) {
+        DistanceTable table(*instance.model, instance.goals[i]);
+        distances[i] = table.get(instance.starts[i]);
+      },
+      [] { return true; });
   return distances;
 }
 

@@ -4,12 +4,15 @@
 // is lazy: it runs only as far as the queried states need, and resumes later.
 //
 // Memory: one uint16_t per state of the dense state index (passable cells x
-// states per cell), i.e. 2 bytes per state, plus the BFS frontier, which is
+// states per cell), i.e. 2 bytes per state (address space; pages become
+// resident as the search reaches them), plus the BFS frontier, which is
 // released when the search completes. 1000 agents on warehouse-20-40-10-2-2
 // (620,096 states at Vmax=2, Trot=2) cost 1000 x 1.24 MB = 1.24 GB.
 #include <cstdint>
+#include <cstdlib>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "mawpf/util/deadline.hpp"
@@ -36,6 +39,11 @@ class DistanceTable {
   // Steps from `s` to the goal state; kUnreachable when there is no path.
   std::uint16_t get(const AgentState& s);
   std::uint16_t get_index(std::uint32_t state_index);
+  // As get(), but gives up once `deadline` has passed (checked every
+  // kDeadlineStride expansions, about a millisecond of search): nullopt then,
+  // and the search resumes where it stopped on the next call.
+  std::optional<std::uint16_t> get_within(const AgentState& s, const Deadline& deadline);
+  static constexpr int kDeadlineStride = 4096;
   // Runs the backward search to the end.
   void complete();
   bool is_complete() const { return frontier_.empty(); }
@@ -47,7 +55,16 @@ class DistanceTable {
 
   const MotionModel* model_;
   AgentState goal_;
-  std::vector<std::uint16_t> dist_;
+  // Label per state: distance + 1, 0 = not reached yet. Zero means "not
+  // reached" so that the table comes from calloc: fresh zero pages that are
+  // touched only as the search reaches them, instead of a memset of the
+  // whole table before the first deadline check (27 MB per agent on a
+  // 1024 x 1024 map).
+  struct FreeDeleter {
+    void operator()(std::uint16_t* p) const { std::free(p); }
+  };
+  std::unique_ptr<std::uint16_t[], FreeDeleter> label_;
+  std::size_t size_ = 0;
   // A deque frees its blocks as they drain, so the queue stays the size of
   // the BFS frontier, not of the table (a vector with a head index measured
   // no faster under callgrind).
@@ -73,7 +90,11 @@ class DistanceTables {
   long long lower_bound();  // LB = sum of c*_i
   // Creates every agent's table and runs each search until its start state is
   // labelled, on `threads` threads (tables are independent, so this is the one
-  // place where they are built concurrently). Stops early past the deadline.
+  // place where they are built concurrently). Tables are created by the
+  // workers, one at a time, and each search checks the deadline as it runs,
+  // so this returns within about a millisecond of the deadline; tables not
+  // reached stay absent (created lazily by agent()). An exception in a worker
+  // (std::bad_alloc) is rethrown here.
   void warm_up(int threads, const Deadline& deadline);
   std::size_t bytes() const;
 

@@ -22,7 +22,7 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       macro_(options.params.lacam.macro),
       setup_(instance, options),
       dist_(setup_.tables()),
-      generator_(instance, dist_, options.params.pibt, options.seed),
+      generator_(instance, dist_, options.params.pibt, options.seed, &options.deadline),
       rng_(options.seed ^ 0x6c6163616d4d4157ULL),
       explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}),
       star_on_(options.params.lacam.anytime &&
@@ -202,6 +202,7 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
 }
 
 Result Search::run() {
+  if (!generator_.ready()) return finish(SolveStatus::kTimeout, {});  // stopped at the deadline
   if (const auto stop = setup_.prepare()) return finish(*stop, {});
   add_node({instance_->starts}, -1);
   while (!open_.empty()) {

@@ -25,7 +25,7 @@ int effective_horizon(const PibtParams& params) {
 }  // namespace
 
 Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtParams& params,
-                     std::uint64_t seed)
+                     std::uint64_t seed, const Deadline* deadline)
     : instance_(&instance),
       model_(instance.model.get()),
       dist_(&dist),
@@ -33,7 +33,7 @@ Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtP
       horizon_(effective_horizon(params)),
       n_(instance.num_agents()),
       rng_(seed),
-      paths_(*instance.model, horizon_, params.prune),
+      paths_(*instance.model, horizon_, params.prune, HorizonPaths::kDefaultMaxCacheBytes, deadline),
       reservation_(*instance.model, horizon_),
       planned_(n_, 0),
       chosen_(static_cast<std::size_t>(n_) * horizon_),
@@ -311,9 +311,10 @@ std::vector<int> priority_order(const std::vector<float>& priorities) {
 Result solve(const Instance& instance, const SolveOptions& options) {
   SolverSetup setup(instance, options);
   if (const auto stop = setup.prepare()) return setup.make_result(*stop);
-  Result result = setup.make_result(SolveStatus::kFailed);
   DistanceTables& dist = setup.tables();
-  Generator generator(instance, dist, options.params.pibt, options.seed);
+  Generator generator(instance, dist, options.params.pibt, options.seed, &options.deadline);
+  if (!generator.ready()) return setup.make_result(SolveStatus::kTimeout);  // stopped at the deadline
+  Result result = setup.make_result(SolveStatus::kFailed);
   std::vector<float> priorities = initial_priorities(instance, dist);
   std::vector<Config> plan{instance.starts};
   std::vector<Config> out;
