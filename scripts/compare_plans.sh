@@ -25,7 +25,7 @@ models=("--vmax 2 --trot 2" "--vmax 3 --trot 1")
 # Drops the lines that depend on wall-clock time; keeps the counts of
 # collisions_over_time ("ms:pairs;..." -> "pairs;...").
 normalise() {
-  grep -v -E '^(comp_time|first_solution_ms|[a-z_]*_ms)=' "$1" |
+  grep -v -E '^(comp_time|read_time|first_solution_ms|[a-z_]*_ms)=' "$1" |
     sed -E '/^collisions_over_time=/{s/[0-9]+:([0-9]+)/\1/g}'
 }
 

@@ -11,7 +11,8 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 if [ "${1:-}" = "--sanitize" ]; then
   export BUILD_DIR=build-asan
-  bash scripts/build.sh -DMAWPF_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAWPF_BUILD_BENCH=OFF
+  # The Python module is left out: an ASan-built extension needs libasan preloaded into python3.
+  bash scripts/build.sh -DMAWPF_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAWPF_BUILD_BENCH=OFF -DMAWPF_BUILD_PYTHON=OFF
 else
   export BUILD_DIR=build
   bash scripts/build.sh
