@@ -69,22 +69,7 @@ std::vector<Config> Refiner::plan() const {
 // The most delayed agent (c_i - c*_i) that was not a seed since the last
 // reset; -1 when no agent is delayed.
 int Refiner::pick_delayed_agent() {
-  for (int round = 0; round < 2; ++round) {
-    int best = -1, best_delay = 0;
-    for (int a = 0; a < n_; ++a) {
-      const int delay = costs_[a] - distances_[a];
-      if (delay > best_delay && !tabu_[a]) {
-        best = a;
-        best_delay = delay;
-      }
-    }
-    if (best >= 0) {
-      tabu_[best] = 1;
-      return best;
-    }
-    std::fill(tabu_.begin(), tabu_.end(), 0);  // every delayed agent was a seed: start over
-  }
-  return -1;
+  return pick_most_delayed([&](int a) { return costs_[a] - distances_[a]; }, tabu_);
 }
 
 std::vector<int> Refiner::neighborhood(NeighborhoodKind kind) {

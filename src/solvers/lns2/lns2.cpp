@@ -224,22 +224,7 @@ Outcome Solver::repair_iteration() {
 // -1 when no agent is delayed (the plan is optimal).
 int Solver::pick_delayed_agent() {
   if (tabu_.empty()) tabu_.assign(n_, 0);
-  for (int round = 0; round < 2; ++round) {
-    int best = -1, best_delay = 0;
-    for (int a = 0; a < n_; ++a) {
-      const int delay = path_cost(pool_.path(a)) - distances_[a];
-      if (delay > best_delay && !tabu_[a]) {
-        best = a;
-        best_delay = delay;
-      }
-    }
-    if (best >= 0) {
-      tabu_[best] = 1;
-      return best;
-    }
-    std::fill(tabu_.begin(), tabu_.end(), 0);  // every delayed agent was tried: start over
-  }
-  return -1;
+  return pick_most_delayed([&](int a) { return path_cost(pool_.path(a)) - distances_[a]; }, tabu_);
 }
 
 std::vector<int> Solver::refine_neighborhood(NeighborhoodKind kind) {

@@ -76,6 +76,25 @@ std::vector<NeighborhoodKind> refine_kinds(Lns2Neighborhood choice) {
   return {NeighborhoodKind::kRandomWalk, NeighborhoodKind::kRandom};
 }
 
+int pick_most_delayed(const std::function<int(int)>& delay, std::vector<char>& tabu) {
+  for (int round = 0; round < 2; ++round) {
+    int best = -1, best_delay = 0;
+    for (int a = 0; a < static_cast<int>(tabu.size()); ++a) {
+      const int d = delay(a);
+      if (d > best_delay && !tabu[a]) {
+        best = a;
+        best_delay = d;
+      }
+    }
+    if (best >= 0) {
+      tabu[best] = 1;
+      return best;
+    }
+    std::fill(tabu.begin(), tabu.end(), 0);  // every delayed agent was a seed: start over
+  }
+  return -1;
+}
+
 int random_walk_hit(const NeighborhoodContext& ctx, int agent, const std::vector<int>& exclude,
                     const WalkFilter& filter) {
   const Path& path = ctx.pool.path(agent);

@@ -34,6 +34,12 @@ std::vector<NeighborhoodKind> repair_kinds(Lns2Neighborhood choice);
 // the adaptive choice between random walk and random.
 std::vector<NeighborhoodKind> refine_kinds(Lns2Neighborhood choice);
 
+// The seed of a refinement neighbourhood: the agent with the largest delay
+// (cost(i) - c*_i > 0) not marked in `tabu`, which it marks; once every
+// delayed agent is marked, the marks are cleared and the search repeats.
+// -1 when no agent is delayed. `tabu` has one entry per agent.
+int pick_most_delayed(const std::function<int(int)>& delay, std::vector<char>& tabu);
+
 // May a random walk of `agent` step into `next`, reaching it at time `t_next`?
 using WalkFilter = std::function<bool(int agent, const AgentState& next, int t_next)>;
 
