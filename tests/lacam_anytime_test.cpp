@@ -29,16 +29,8 @@ SolveOptions anytime_options(std::uint64_t seed, AnytimeMode mode, int rounds) {
   return o;
 }
 
-long long soc(const Instance& instance, const Result& result) {
-  const std::vector<int> costs = agent_costs(result.plan, instance.goals);
-  return std::accumulate(costs.begin(), costs.end(), 0LL);
-}
-
-long long stat(const Result& result, const std::string& key) {
-  const std::string* v = result.stats.find(key);
-  EXPECT_NE(v, nullptr) << key;
-  return v ? std::stoll(*v) : -1;
-}
+using testing::soc;
+using testing::stat;
 
 // --anytime changes nothing before the first solution: same SoC, and in
 // refine mode (no LaCAM* bookkeeping) the very same search effort; the final

@@ -48,16 +48,8 @@ Instance generated(const std::string& map, int agents, std::uint64_t seed,
   return generate_instance(testing::shared_map(map), agents, model_params(follower), seed);
 }
 
-long long soc(const Instance& instance, const Result& result) {
-  const std::vector<int> costs = agent_costs(result.plan, instance.goals);
-  return std::accumulate(costs.begin(), costs.end(), 0LL);
-}
-
-long long stat(const Result& result, const std::string& key) {
-  const std::string* v = result.stats.find(key);
-  EXPECT_NE(v, nullptr) << key;
-  return v ? std::stoll(*v) : -1;
-}
+using testing::soc;
+using testing::stat;
 
 void expect_valid_solution(const Instance& instance, const Result& result) {
   ASSERT_EQ(result.status, SolveStatus::kSolved);

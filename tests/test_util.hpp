@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -96,6 +97,19 @@ inline void expect_solved_and_valid(const Instance& instance, const Result& resu
   ASSERT_EQ(result.status, SolveStatus::kSolved);
   const ValidationReport report = validate_plan(instance, result.plan);
   EXPECT_TRUE(report.valid()) << report.violation->message;
+}
+
+// SoC of a solver's plan (SPEC 5).
+inline long long soc(const Instance& instance, const Result& result) {
+  const std::vector<int> costs = agent_costs(result.plan, instance.goals);
+  return std::accumulate(costs.begin(), costs.end(), 0LL);
+}
+
+// An integer stat of a result; a missing key fails the test and gives -1.
+inline long long stat(const Result& result, const std::string& key) {
+  const std::string* v = result.stats.find(key);
+  EXPECT_NE(v, nullptr) << key;
+  return v ? std::stoll(*v) : -1;
 }
 
 }  // namespace mawpf::testing
