@@ -83,3 +83,11 @@ print("wrote", out / "timed.json")
 small = mawpf.solve(["......", ".@@@@.", "......"], starts=[[0, 0, 0], [5, 2, 180]],
                     goals=[[5, 0, 0], [0, 2, 180]], solver="pp")
 print("in-memory corridor:", small.status, "soc", small.soc, small.validate())
+
+# %% Lifelong (SPEC 8): the same fleet keeps getting errands; throughput = tasks per step
+tasks = mawpf.generate_tasks(map_path, 2000, seed=1, output=out / "tasks.txt")
+fleet = mawpf.lifelong(map_path, out / "instance.scen", res.agents, out / "tasks.txt", steps=300, seed=1)
+print(f"lifelong: {fleet.tasks_finished} tasks in {fleet.steps} steps (throughput {fleet.throughput:.2f}),"
+      f" mean step {fleet.step_ms.mean():.1f} ms, {fleet.validate()}")
+fleet.write_viewer(out / "lifelong.html", title=f"{args.map}, {res.agents} agents, lifelong")
+print("wrote", out / "lifelong.html")

@@ -13,9 +13,11 @@ from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from ._mawpf import Grid, Result, _generate, _run_cli, _solve_files, _solve_memory
+from ._mawpf import (Grid, LifelongResult, Result, _generate, _generate_tasks, _lifelong_files,
+                     _lifelong_memory, _load_tasks, _run_cli, _solve_files, _solve_memory)
 
-__all__ = ["Grid", "Result", "solve", "validate", "generate", "run_cli"]
+__all__ = ["Grid", "Result", "LifelongResult", "solve", "lifelong", "validate", "generate",
+           "generate_tasks", "run_cli"]
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -75,6 +77,52 @@ def solve(map: Any, scen: Optional[PathLike] = None, agents: Optional[int] = Non
     if agents is not None and agents != len(starts_array):
         raise ValueError(f"agents={agents} but starts has {len(starts_array)} rows")
     return _solve_memory(_as_grid(map), starts_array, goals_array, args)
+
+
+def lifelong(map: Any, scen: Optional[PathLike] = None, agents: Optional[int] = None,
+             tasks: Any = None, *, steps: int, starts: Any = None, **options: Any) -> LifelongResult:
+    """Runs a lifelong fleet as ``mawpf lifelong`` does (SPEC 8); the GIL is released meanwhile.
+
+    Either ``map`` and ``scen`` are files and ``agents`` the first N lines, or
+    ``starts`` is an array of rows (x, y) or (x, y, heading degrees) and ``map``
+    is a file, a ``Grid``, a list of row strings or a boolean array. ``tasks``
+    is a task file or an array of rows (x, y) in hand-out order. ``steps`` is T.
+    Keywords are ``mawpf lifelong``'s flags: seed, vmax, trot, follower,
+    step_time (ms), horizon, prefetch, table_cache_mb, max_fallback,
+    stuck_window, no_unstick.
+    """
+    if tasks is None:
+        raise ValueError("--tasks: tasks (a task file or an array of rows x, y) is required")
+    args = _flag_args(dict(options, steps=steps))
+    if scen is not None:
+        if starts is not None:
+            raise ValueError("give either scen or starts, not both")
+        if not _is_path(map):
+            raise ValueError("with scen, map must be a map file")
+        if agents is None:
+            raise ValueError("-N: agents is required with scen")
+        if not _is_path(tasks):
+            raise ValueError("with scen, tasks must be a task file")
+        return _lifelong_files(os.fspath(map), os.fspath(scen), int(agents), os.fspath(tasks), args)
+    if starts is None:
+        raise ValueError("give scen (and agents), or starts")
+    starts_array = np.asarray(starts, dtype=float)
+    if agents is not None and agents != len(starts_array):
+        raise ValueError(f"agents={agents} but starts has {len(starts_array)} rows")
+    grid = _as_grid(map)
+    if _is_path(tasks):
+        tasks_rows = _load_tasks(os.fspath(tasks), grid)  # the task file reader of the CLI
+    else:
+        tasks_rows = np.asarray(tasks, dtype=float)
+    return _lifelong_memory(grid, starts_array, tasks_rows, args)
+
+
+def generate_tasks(map: Any, count: int, seed: int = 0, output: Optional[PathLike] = None) -> np.ndarray:
+    """Tasks as ``mawpf gen-tasks`` makes them: array (count, 2) of cells x, y.
+
+    With ``output`` the task file is written too (the same file as ``mawpf gen-tasks -o``).
+    """
+    return _generate_tasks(_as_grid(map), int(count), int(seed), "" if output is None else os.fspath(output))
 
 
 def validate(map: PathLike, result: PathLike, scen: Optional[PathLike] = None) -> Tuple[bool, str]:

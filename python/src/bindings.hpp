@@ -21,6 +21,7 @@ namespace py = pybind11;
 void bind_grid(py::module_& m);      // py_grid.cpp: Grid, generate
 void bind_solve(py::module_& m);     // py_solve.cpp: solve, Result
 void bind_commands(py::module_& m);  // py_commands.cpp: validate and the other CLI commands
+void bind_lifelong(py::module_& m);  // py_lifelong.cpp: lifelong, LifelongResult, generate_tasks
 
 // States as rows (x, y, heading degrees, v): int32 when every heading of the
 // model is a whole number of degrees (90 % Trot == 0), else float64.

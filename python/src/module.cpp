@@ -24,4 +24,5 @@ PYBIND11_MODULE(_mawpf, m) {
   mawpf::python::bind_grid(m);
   mawpf::python::bind_solve(m);
   mawpf::python::bind_commands(m);
+  mawpf::python::bind_lifelong(m);
 }

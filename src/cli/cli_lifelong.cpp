@@ -8,6 +8,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/cli_internal.hpp"
+#include "cli/cli_lifelong.hpp"
 #include "mawpf/io/file_safety.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
@@ -34,15 +35,6 @@ int run_gen_tasks(const GenTasksFlags& f, Streams io) {
   io.out << "wrote " << f.count << " tasks to " << f.output << "\n";
   return 0;
 }
-
-struct LifelongFlags {
-  std::string map, scen, tasks, output = "result.txt";
-  int agents = 0;
-  std::uint64_t seed = 0;
-  int verbosity = 0;
-  ModelFlags model;
-  lifelong::LifelongParams params;
-};
 
 // The one-line progress display: on a terminal it is redrawn in place (at
 // most 4 times a second, from 2 s on); with -v 1 and no terminal one line
@@ -118,7 +110,7 @@ Keys lifelong_keys(const LifelongFlags& f, const lifelong::LifelongResult& r) {
           {"horizon", n(f.params.pibt.horizon)},
           {"stuck_window", n(f.params.stuck_window)},
           {"stuck_events", n(r.stuck_events)},
-          {"unstick", n(f.params.unstick ? 1 : 0)},
+          {"unstick", n(f.no_unstick ? 0 : 1)},
           {"fallback_steps", n(r.fallback_steps)},
           {"stop_steps", n(r.stop_steps)},
           {"overrun_steps", n(r.overrun_steps)},
@@ -134,58 +126,70 @@ Keys lifelong_keys(const LifelongFlags& f, const lifelong::LifelongResult& r) {
           {"tasks_file", f.tasks}};
 }
 
-void check_flags(const LifelongFlags& f) {
+
+int run_lifelong(const LifelongFlags& f, Streams io) {
+  check_lifelong_flags(f);
+  refuse_output_over_input(f.output, {f.map, f.scen, f.tasks});  // before any work
+  auto grid = load_shared_map(f.map);
+  Instance instance = build_instance(grid, load_scenario_file(f.scen), f.agents, f.model.to_params(), f.seed);
+  instance.map_file = f.map;
+  const TaskList tasks = load_tasks(f.tasks, *grid);
+  Progress progress(io.err, f.verbosity, f.params.steps);
+  LifelongRun run = run_lifelong_on(
+      instance, tasks, f, [&](const lifelong::StepInfo& s) { progress.update(s); }, io.err);
+  progress.finish();
+  write_text_file(f.output, format_result(run.file, *grid, run.extra), {f.map, f.scen, f.tasks});
+  if (f.verbosity >= 1) {
+    const auto& keys = run.extra;
+    io.out << "lifelong: steps=" << keys[0].second << " tasks_finished=" << run.result.tasks_finished
+           << " throughput=" << keys[2].second << " mean_step_ms=" << keys[4].second
+           << " max_step_ms=" << keys[5].second << " stuck_events=" << run.result.stuck_events << " -> "
+           << f.output << "\n";
+  }
+  return run.file.solved ? 0 : 1;
+}
+
+}  // namespace
+
+void check_lifelong_flags(const LifelongFlags& f) {
   if (f.agents < 1) throw UsageError("-N must be at least 1");
   if (f.params.steps < 1) throw UsageError("--steps must be at least 1");
   if (!(f.params.step_time_ms > 0)) throw UsageError("--step-time must be positive");
   if (f.params.stuck_window < 1) throw UsageError("--stuck-window must be at least 1");
 }
 
-int run_lifelong(const LifelongFlags& f, Streams io) {
-  check_flags(f);
-  const ModelParams params = f.model.to_params();
-  refuse_output_over_input(f.output, {f.map, f.scen, f.tasks});  // before any work
-  auto grid = load_shared_map(f.map);
-  Instance instance = build_instance(grid, load_scenario_file(f.scen), f.agents, params, f.seed);
-  instance.map_file = f.map;
-  const TaskList tasks = load_tasks(f.tasks, *grid);
+LifelongRun run_lifelong_on(const Instance& instance, const TaskList& tasks, const LifelongFlags& f,
+                            const std::function<void(const lifelong::StepInfo&)>& on_step, std::ostream& err) {
   const Deadline clock;
-  Progress progress(io.err, f.verbosity, f.params.steps);
-  lifelong::LifelongResult r = lifelong::run(instance, tasks.cells, f.params, f.seed,
-                                             [&](const lifelong::StepInfo& s) { progress.update(s); });
-  progress.finish();
+  LifelongRun run;
+  run.result = lifelong::run(instance, tasks.cells, f.planner_params(), f.seed, on_step);
+  lifelong::LifelongResult& r = run.result;
   const double comp_time_ms = clock.elapsed_ms();
   if (!r.completed) {
-    io.err << "error: stopped after " << r.plan.size() - 1 << " of " << f.params.steps
-           << " steps: no collision-free next step was found\n";
+    err << "error: stopped after " << r.plan.size() - 1 << " of " << f.params.steps
+        << " steps: no collision-free next step was found\n";
   }
   // Safety net: the oracle replays the plan; an invalid one is never written as solved.
   const LifelongReport check = validate_lifelong_plan(instance, r.plan, tasks.cells);
-  ResultFile file;
+  ResultFile& file = run.file;
   file.lifelong = true;
   file.agents = instance.num_agents();
-  file.map_file = f.map;
+  file.map_file = instance.map_file;
   file.solver = "pibt";
   file.solved = r.completed && check.valid() && check.tasks_finished == r.tasks_finished;
   file.comp_time_ms = comp_time_ms;
-  file.params = params;
+  file.params = instance.params();
   file.starts = instance.starts;
-  Keys keys = lifelong_keys(f, r);
+  run.extra = lifelong_keys(f, r);
   if (!check.valid()) {
-    io.err << "error: the lifelong plan is invalid: " << check.violation->message << "\n";
-    keys.push_back({"self_check", check.violation->message});
+    err << "error: the lifelong plan is invalid: " << check.violation->message << "\n";
+    run.extra.push_back({"self_check", check.violation->message});
+    run.self_check = check.violation->message;
   }
   if (file.solved) file.plan = std::move(r.plan);
-  write_text_file(f.output, format_result(file, *grid, keys), {f.map, f.scen, f.tasks});
-  if (f.verbosity >= 1) {
-    io.out << "lifelong: steps=" << keys[0].second << " tasks_finished=" << r.tasks_finished
-           << " throughput=" << keys[2].second << " mean_step_ms=" << keys[4].second
-           << " max_step_ms=" << keys[5].second << " stuck_events=" << r.stuck_events << " -> " << f.output << "\n";
-  }
-  return file.solved ? 0 : 1;
+  r.plan.clear();
+  return run;
 }
-
-}  // namespace
 
 Action add_gen_tasks(CLI::App& app) {
   auto flags = std::make_shared<GenTasksFlags>();
@@ -196,16 +200,9 @@ Action add_gen_tasks(CLI::App& app) {
   return [flags](Streams io) { return run_gen_tasks(*flags, io); };
 }
 
-Action add_lifelong(CLI::App& app) {
-  auto flags = std::make_shared<LifelongFlags>();
-  LifelongFlags& f = *flags;
+void add_lifelong_setup_flags(CLI::App& app, LifelongFlags& f) {
   lifelong::LifelongParams& p = f.params;
-  app.add_option("-m,--map", f.map, "MovingAI map file")->required();
-  app.add_option("-i,--scen", f.scen, "scenario file: the starts (its goals are not used)")->required();
-  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
-  app.add_option("--tasks", f.tasks, "task file (SPEC 8)")->required();
   app.add_option("--steps", p.steps, "steps T of the run")->required();
-  app.add_option("-o,--output", f.output, "result file")->capture_default_str();
   app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
       ->capture_default_str();
   app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")->capture_default_str();
@@ -228,9 +225,20 @@ Action add_lifelong(CLI::App& app) {
       ->check(CLI::Range(0, 31));
   app.add_option("--stuck-window", p.stuck_window, "steps without progress that make an agent stuck")
       ->capture_default_str();
-  app.add_flag("--no-unstick", [&p](std::int64_t) { p.unstick = false; }, "count stuck agents but do not boost them");
+  app.add_flag("--no-unstick", f.no_unstick, "count stuck agents but do not boost them");
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent; 1: summary and progress; 2: one line per step)")
       ->capture_default_str();
+}
+
+Action add_lifelong(CLI::App& app) {
+  auto flags = std::make_shared<LifelongFlags>();
+  LifelongFlags& f = *flags;
+  app.add_option("-m,--map", f.map, "MovingAI map file")->required();
+  app.add_option("-i,--scen", f.scen, "scenario file: the starts (its goals are not used)")->required();
+  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+  app.add_option("--tasks", f.tasks, "task file (SPEC 8)")->required();
+  app.add_option("-o,--output", f.output, "result file")->capture_default_str();
+  add_lifelong_setup_flags(app, f);
   return [flags](Streams io) { return run_lifelong(*flags, io); };
 }
 
