@@ -7,20 +7,20 @@ namespace mawpf {
 ReservationTable::ReservationTable(const MotionModel& model)
     : model_(&model),
       rule_(model.params()),
-      holds_(model.grid().num_cells()),
-      last_step_(model.grid().num_cells(), -1) {}
+      holds_(static_cast<std::size_t>(model.grid().num_cells())),
+      last_step_plus_one_(static_cast<std::size_t>(model.grid().num_cells())) {}
 
 void ReservationTable::clear() {
   slots_.clear();
-  std::fill(holds_.begin(), holds_.end(), Hold{});
-  std::fill(last_step_.begin(), last_step_.end(), -1);
+  holds_.fill_zero();
+  last_step_plus_one_.fill_zero();
   entries_per_step_.clear();
   hold_starts_.clear();
 }
 
 const ReservationTable::CellSlots* ReservationTable::find(int t, int cell) const {
   // Most queries are past a cell's last use: answer those without hashing.
-  if (t > last_step_[cell]) return nullptr;
+  if (t > last_step(cell)) return nullptr;
   const auto it = slots_.find(key(t, cell));
   return it == slots_.end() ? nullptr : &it->second;
 }
@@ -34,16 +34,16 @@ void ReservationTable::update_slot(int agent, int t, int cell, bool claimed, int
   if (static_cast<int>(entries_per_step_.size()) <= t) entries_per_step_.resize(t + 1, 0);
   entries_per_step_[t] += delta;
   if (delta > 0) {
-    last_step_[cell] = std::max(last_step_[cell], t);
+    set_last_step(cell, std::max(last_step(cell), t));
     return;
   }
   if (!cs.empty()) return;
   slots_.erase(k);
   // The cell's last use may have been this slot: look further back for one.
-  if (last_step_[cell] == t) {
+  if (last_step(cell) == t) {
     int s = t - 1;
     while (s >= 0 && find(s, cell) == nullptr) --s;
-    last_step_[cell] = s;
+    set_last_step(cell, s);
   }
   while (!entries_per_step_.empty() && entries_per_step_.back() == 0) entries_per_step_.pop_back();
 }
@@ -57,12 +57,12 @@ void ReservationTable::update_step(int agent, int t, const AgentState& from, con
 
 void ReservationTable::set_hold(int agent, int cell, int from, bool add) {
   if (add) {
-    holds_[cell] = Hold{agent, from};
+    holds_[cell] = Hold{agent + 1, from};
     hold_starts_.push_back(from);
     return;
   }
-  if (holds_[cell].agent != agent) return;
-  holds_[cell] = Hold{};
+  if (holds_[cell].agent_plus_one != agent + 1) return;
+  holds_[cell] = Hold{0, 0};
   const auto it = std::find(hold_starts_.begin(), hold_starts_.end(), from);
   if (it != hold_starts_.end()) hold_starts_.erase(it);
 }
@@ -140,12 +140,12 @@ int ReservationTable::count_conflicts(int agent, int t, const AgentState& from,
   return count;
 }
 
-int ReservationTable::last_reserved_step(int cell) const { return last_step_[cell]; }
+int ReservationTable::last_reserved_step(int cell) const { return last_step(cell); }
 
 int ReservationTable::earliest_hold_time(int agent, int cell) const {
   const Hold& h = holds_[cell];
-  if (h.agent >= 0 && h.agent != agent) return kNever;
-  return last_step_[cell] + 1;
+  if (h.agent_plus_one > 0 && h.agent_plus_one != agent + 1) return kNever;
+  return last_step(cell) + 1;
 }
 
 int ReservationTable::max_time() const {

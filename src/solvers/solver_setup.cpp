@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <numeric>
 
+#include "mawpf/util/background_release.hpp"
+
 namespace mawpf {
 
 SolverSetup::SolverSetup(const Instance& instance, const SolveOptions& options)
     : instance_(&instance), options_(&options), tables_(instance) {}
+
+SolverSetup::~SolverSetup() {
+  if (tables_.bytes() >= kBackgroundReleaseBytes) release_in_background(std::move(tables_));
+}
 
 std::optional<SolveStatus> SolverSetup::prepare() {
   tables_.warm_up(std::max(1, options_->threads), options_->deadline);

@@ -17,6 +17,11 @@ class SolverSetup {
  public:
   // Both must outlive the setup. Creates no table yet.
   SolverSetup(const Instance& instance, const SolveOptions& options);
+  // Big tables are freed on a background thread (util/background_release.hpp):
+  // the result must not wait for their pages to be unmapped.
+  ~SolverSetup();
+  SolverSetup(const SolverSetup&) = delete;
+  SolverSetup& operator=(const SolverSetup&) = delete;
 
   // Builds every agent's table up to its start on options.threads threads
   // and reads c*_i. Returns the status to stop with before planning:

@@ -24,6 +24,7 @@
 #include "mawpf/model/state.hpp"
 #include "mawpf/model/step_footprint.hpp"
 #include "mawpf/util/hash.hpp"
+#include "mawpf/util/zeroed_array.hpp"
 
 namespace mawpf {
 
@@ -58,8 +59,8 @@ class ReservationTable {
   // the cell as its goal. Assumes the agent's own path is not in the table.
   int earliest_hold_time(int agent, int cell) const;
   // Agent holding `cell` as its goal (-1 if none) and the step it starts.
-  int goal_holder(int cell) const { return holds_[cell].agent; }
-  int goal_hold_start(int cell) const { return holds_[cell].from; }
+  int goal_holder(int cell) const { return holds_[cell].agent_plus_one - 1; }
+  int goal_hold_start(int cell) const { return holds_[cell].agent_plus_one > 0 ? holds_[cell].from : kNever; }
 
   // Last step with any reservation or goal-hold start; -1 when empty. From
   // step max_time() + 1 on, the table is the same at every step.
@@ -83,9 +84,9 @@ class ReservationTable {
     bool empty() const { return claimed.count == 0 && departed.count == 0; }
   };
   class View;  // the index that CollisionRule::visit_collisions reads
-  struct Hold {
-    int agent = -1;
-    int from = kNever;
+  struct Hold {  // all zero = no hold (a ZeroedArray element)
+    int agent_plus_one;  // holder + 1, 0: none
+    int from;            // first step of the hold, valid when agent_plus_one > 0
   };
   struct KeyHash {
     std::size_t operator()(std::uint64_t key) const noexcept { return static_cast<std::size_t>(mix64(key)); }
@@ -102,14 +103,18 @@ class ReservationTable {
   void set_hold(int agent, int cell, int from, bool add);
   bool held_by_other(int agent, int t, int cell) const {
     const Hold& h = holds_[cell];
-    return h.agent >= 0 && h.agent != agent && t >= h.from;
+    return h.agent_plus_one > 0 && h.agent_plus_one != agent + 1 && t >= h.from;
   }
 
   const MotionModel* model_;
   CollisionRule rule_;
   std::unordered_map<std::uint64_t, CellSlots, KeyHash> slots_;
-  std::vector<Hold> holds_;             // per cell
-  std::vector<int> last_step_;          // per cell: last step with a slot, -1 if none
+  // Per cell, zero pages until used (util/zeroed_array.hpp): no per-cell
+  // writes before the first deadline check on a 1,000 x 1,000 map.
+  ZeroedArray<Hold> holds_;
+  ZeroedArray<int> last_step_plus_one_;  // last step with a slot + 1, 0 if none
+  int last_step(int cell) const { return last_step_plus_one_[cell] - 1; }
+  void set_last_step(int cell, int t) { last_step_plus_one_[cell] = t + 1; }
   std::vector<int> entries_per_step_;   // number of (cell, role) uses per step
   std::vector<int> hold_starts_;        // one entry per active goal-hold
 };

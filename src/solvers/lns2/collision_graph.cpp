@@ -76,7 +76,7 @@ std::vector<int> CollisionGraph::component(int agent) const {
 PathPool::PathPool(const MotionModel& model, int num_agents)
     : model_(&model),
       paths_(num_agents),
-      cell_agents_(model.grid().num_cells()),
+      cell_list_(static_cast<std::size_t>(model.grid().num_cells())),
       stamp_(num_agents, 0) {}
 
 void PathPool::index_path(int agent, const Path& path, bool add) {
@@ -88,7 +88,7 @@ void PathPool::index_path(int agent, const Path& path, bool add) {
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   for (int c : cells) {
-    std::vector<int>& list = cell_agents_[c];
+    std::vector<int>& list = list_of(c);
     if (add) {
       list.push_back(agent);
       continue;
@@ -125,7 +125,7 @@ void PathPool::for_each_candidate(int agent, const Path& path, F&& f) const {
     stamp_value_ = 1;
   }
   auto visit_cell = [&](int c) {
-    for (int j : cell_agents_[c]) {
+    for (int j : agents_on_cell(c)) {
       if (j == agent || stamp_[j] == stamp_value_) continue;
       stamp_[j] = stamp_value_;
       f(j);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mawpf/util/zeroed_array.hpp"
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/model/state.hpp"
 
@@ -59,7 +60,10 @@ class PathPool {
   // Removes the agent's path and returns it.
   Path take_path(int agent);
   // Agents whose current path (goal-hold included) sweeps `cell`.
-  const std::vector<int>& agents_on_cell(int cell) const { return cell_agents_[cell]; }
+  const std::vector<int>& agents_on_cell(int cell) const {
+    const std::uint32_t k = cell_list_[cell];
+    return k == 0 ? kNoAgents : agent_lists_[k - 1];
+  }
   // Longest path length - 1 over all agents (0 when none).
   int makespan() const;
 
@@ -82,7 +86,21 @@ class PathPool {
 
   const MotionModel* model_;
   std::vector<Path> paths_;
-  std::vector<std::vector<int>> cell_agents_;  // per cell: agents whose path sweeps it
+  // Per cell, the agents whose path sweeps it: cell_list_[c] - 1 indexes
+  // agent_lists_ (0: no list yet). The per-cell index is zero pages until a
+  // path reaches the cell (util/zeroed_array.hpp), so a 1,000 x 1,000 map
+  // costs nothing before the first deadline check.
+  ZeroedArray<std::uint32_t> cell_list_;
+  std::vector<std::vector<int>> agent_lists_;
+  static inline const std::vector<int> kNoAgents{};
+  std::vector<int>& list_of(int cell) {
+    std::uint32_t& k = cell_list_[cell];
+    if (k == 0) {
+      agent_lists_.emplace_back();
+      k = static_cast<std::uint32_t>(agent_lists_.size());
+    }
+    return agent_lists_[k - 1];
+  }
   mutable std::vector<std::uint32_t> stamp_;   // per agent: dedup scratch of candidate scans
   mutable std::uint32_t stamp_value_ = 0;
 };

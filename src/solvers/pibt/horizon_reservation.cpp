@@ -8,7 +8,7 @@ HorizonReservation::HorizonReservation(const MotionModel& model, int horizon)
     : model_(&model), horizon_(horizon), cells_(model.grid().num_cells()), rule_(model.params()) {
   if (horizon < 1) throw std::invalid_argument("horizon must be positive");
   const std::size_t layers = static_cast<std::size_t>(rule_.needs_departures() ? 2 * horizon : horizon);
-  layers_.assign(layers * cells_, -1);
+  layers_ = ZeroedArray<std::int32_t>(layers * static_cast<std::size_t>(cells_));
 }
 
 bool HorizonReservation::collides(const AgentState& start, std::span<const AgentState> path,
@@ -38,7 +38,7 @@ void HorizonReservation::reserve(int agent, const AgentState& start, std::span<c
 
 void HorizonReservation::undo(std::size_t mark) {
   while (touched_.size() > mark) {
-    layers_[touched_.back()] = -1;
+    layers_[touched_.back()] = 0;
     touched_.pop_back();
   }
 }

@@ -15,6 +15,7 @@
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/model/state.hpp"
 #include "mawpf/model/step_footprint.hpp"
+#include "mawpf/util/zeroed_array.hpp"
 
 namespace mawpf {
 
@@ -55,16 +56,16 @@ class HorizonReservation {
   struct Layer {
     const HorizonReservation* r;
     int t;
-    bool claimed(int cell) const { return r->layers_[r->claim_at(t, cell)] >= 0; }
+    bool claimed(int cell) const { return r->layers_[r->claim_at(t, cell)] != 0; }
     int departer(int cell) const {
       const std::int32_t j = r->layers_[r->departure_at(t, cell)];
-      return j >= 0 ? j : CollisionRule::kNone;
+      return j != 0 ? j - 1 : CollisionRule::kNone;
     }
-    bool claims(int agent, int cell) const { return r->layers_[r->claim_at(t, cell)] == agent; }
+    bool claims(int agent, int cell) const { return r->layers_[r->claim_at(t, cell)] == agent + 1; }
   };
 
   void set(std::size_t at, int agent) {
-    layers_[at] = agent;
+    layers_[at] = agent + 1;
     touched_.push_back(static_cast<std::uint32_t>(at));
   }
   std::size_t claim_at(int t, int cell) const { return static_cast<std::size_t>(t) * cells_ + cell; }
@@ -76,7 +77,9 @@ class HorizonReservation {
   int horizon_;
   int cells_;
   CollisionRule rule_;
-  std::vector<std::int32_t> layers_;  // L claim layers, then (if needed) L departure layers
+  // L claim layers, then (if needed) L departure layers: agent + 1, 0 = free
+  // (zero pages until used: util/zeroed_array.hpp).
+  ZeroedArray<std::int32_t> layers_;
   std::vector<std::uint32_t> touched_;
 };
 

@@ -41,7 +41,7 @@ Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtP
       fixed_(n_),
       has_fixed_(n_, 0),
       rankings_(n_),
-      touch_head_(instance.grid->num_cells(), -1) {
+      touch_head_(static_cast<std::size_t>(instance.grid->num_cells())) {
   if (params_.sort_k < 1) params_.sort_k = 1;
 }
 
@@ -78,14 +78,14 @@ void Generator::build_touch_index() {
   std::sort(touch_pairs_.begin(), touch_pairs_.end());
   for (std::size_t k = 0; k < touch_pairs_.size(); ++k) {
     if (k == 0 || touch_pairs_[k].first != touch_pairs_[k - 1].first) {
-      touch_head_[touch_pairs_[k].first] = static_cast<std::int32_t>(k);
+      touch_head_[touch_pairs_[k].first] = static_cast<std::int32_t>(k) + 1;
     }
   }
 }
 
 void Generator::teardown(std::span<const Constraint> constraints) {
   reservation_.clear();
-  for (const auto& [cell, agent] : touch_pairs_) touch_head_[cell] = -1;
+  for (const auto& [cell, agent] : touch_pairs_) touch_head_[cell] = 0;
   touch_pairs_.clear();
   for (const Constraint& c : constraints) has_fixed_[c.agent] = 0;
   planned_stack_.clear();
@@ -265,7 +265,7 @@ bool Generator::inherit(int i) {
   bool ok = true;
   const auto pairs = static_cast<std::int32_t>(touch_pairs_.size());
   reservation_.for_each_cell((*from_)[i], chosen(i), [&](int c) {
-    for (std::int32_t k = touch_head_[c]; ok && k >= 0 && k < pairs && touch_pairs_[k].first == c; ++k) {
+    for (std::int32_t k = touch_head_[c] - 1; ok && k >= 0 && k < pairs && touch_pairs_[k].first == c; ++k) {
       const int j = touch_pairs_[k].second;
       if (j == i || planned_[j]) continue;
       if (!reservation_.collides((*from_)[j], fallback(j))) continue;

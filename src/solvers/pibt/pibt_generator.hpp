@@ -35,6 +35,7 @@
 #include <span>
 #include <vector>
 
+#include "mawpf/util/zeroed_array.hpp"
 #include "mawpf/search/distance_table.hpp"
 #include "solvers/pibt/horizon_paths.hpp"
 #include "solvers/pibt/horizon_reservation.hpp"
@@ -129,8 +130,9 @@ class Generator {
   // unknown, 1 free, 2 collides): the reservations are the same for every
   // candidate of one call, since a failed candidate undoes its subtree.
   std::vector<std::uint8_t> memo_;
-  // Cell -> unplanned agents whose default path touches it (CSR over pairs).
-  std::vector<std::int32_t> touch_head_;
+  // Cell -> unplanned agents whose default path touches it (CSR over pairs):
+  // first index into touch_pairs_ + 1, 0 = none (zero pages until used).
+  ZeroedArray<std::int32_t> touch_head_;
   std::vector<std::pair<std::int32_t, std::int32_t>> touch_pairs_;  // (cell, agent)
 };
 
