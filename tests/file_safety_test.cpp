@@ -144,6 +144,36 @@ TEST(FileSafety, CommandsRefuseNonRegularAndOversizedInputs) {
   EXPECT_EQ(run_cli({"gen", "-m", big, "-N", "2", "--max-input-mb", "2", "-o", dir.path("s")}).code, 0);
 }
 
+// The task file of lifelong, validate --tasks and view --tasks goes through the
+// same bounded reader (a FIFO without a writer blocked `lifelong` before).
+TEST(FileSafety, TaskFilesAreBoundedRegularFiles) {
+  testing::TempDir dir;
+  const std::string map = dir.file("m.map", kMap), scen = dir.file("a.scen", kScen);
+  const std::string fifo = dir.path("t.tasks");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string result = dir.path("r.txt");
+  const testing::CliRun r =
+      run_cli({"lifelong", "-m", map, "-i", scen, "-N", "2", "--tasks", fifo, "--steps", "3", "-o", result});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("t.tasks: is a FIFO"), std::string::npos) << r.err;
+  std::string lines = "tasks 1\n";
+  while (lines.size() <= (1u << 20)) lines += "5 0\n0 0\n";
+  const std::string big = dir.file("big.tasks", lines);
+  const testing::CliRun over = run_cli({"lifelong", "-m", map, "-i", scen, "-N", "2", "--tasks", big, "--steps", "3",
+                                        "--max-input-mb", "1", "-o", result});
+  EXPECT_EQ(over.code, 2);
+  EXPECT_NE(over.err.find("larger than 1 MB"), std::string::npos) << over.err;
+  ASSERT_EQ(run_cli({"lifelong", "-m", map, "-i", scen, "-N", "2", "--tasks", big, "--steps", "3", "-o", result}).code, 0);
+  const std::vector<std::vector<std::string>> readers = {
+      {"validate", "-m", map, result, "-i", scen, "--tasks", fifo},
+      {"view", "-m", map, result, "--tasks", fifo, "-o", dir.path("p.html")}};
+  for (const auto& args : readers) {
+    const testing::CliRun check = run_cli(args);
+    EXPECT_EQ(check.code, 2) << args[0];
+    EXPECT_NE(check.err.find("t.tasks: is a FIFO"), std::string::npos) << args[0] << ": " << check.err;
+  }
+}
+
 // Finding of issue 11: on a full disk the previous result was replaced by a
 // truncated file that said solved=1. The real binary with a file-size limit
 // (RLIMIT_FSIZE, SIGXFSZ ignored, so writes fail with EFBIG) must leave it.

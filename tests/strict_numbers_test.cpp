@@ -147,5 +147,40 @@ TEST_F(StrictCli, ScenarioFieldsAreStrictAndQuotedShort) {
   expect_refused(solve_scen("0\tm.map\t6\t3\t0\t0\t5\t2\tinf\n"), "optimal length");
 }
 
+// Lifelong, gen-tasks and export take the same strict numbers as solve, and
+// the task reader quotes at most kMaxQuoted characters of a bad line.
+TEST_F(StrictCli, LifelongGenTasksAndExportFlagsAreStrict) {
+  const std::string tasks = dir.file("t.tasks", "tasks 1\n5 0\n0 0\n5 2\n0 2\n");
+  const auto lifelong = [&](std::vector<std::string> more) {
+    std::vector<std::string> args = {"lifelong", "-m", map, "-i", scen, "-N", "2", "--tasks", tasks, "-o", result};
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  };
+  for (const char* steps : {"0x10", "1e2", "10.0", "0", "-5", "99999999999999999999"}) {
+    expect_refused(lifelong({"--steps", steps}), "--steps");
+  }
+  for (const char* ms : {"inf", "nan", "1e309", "0", "-1"}) expect_refused(lifelong({"--steps", "5", "--step-time", ms}), "--step-time");
+  expect_refused(lifelong({"--steps", "5", "--seed", "-1"}), "--seed");
+  expect_refused(lifelong({"--steps", "5", "--horizon", "0x6"}), "--horizon");
+  expect_refused(lifelong({"--steps", "5", "--stuck-window", "1e2"}), "--stuck-window");
+  expect_refused(lifelong({"--steps", "5", "--max-input-mb", "0"}), "--max-input-mb");
+  const CliRun ok = run_cli(lifelong({"--steps", "5", "--step-time", "1e3", "--no-unstick=false"}));
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(load_result(result, load_map(map)).keys.at("unstick"), "1");  // =false means what it says
+  for (const char* count : {"0x10", "1e3", "0"}) {
+    expect_refused({"gen-tasks", "-m", map, "--count", count, "-o", dir.path("g.tasks")}, "--count");
+  }
+  const std::string plan = dir.path("p.txt");
+  ASSERT_EQ(run_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "pp", "-o", plan}).code, 0);
+  for (const char* flag : {"--cell-size", "--step-time"}) {
+    for (const char* bad : {"inf", "nan", "0", "-1", "0x1p3"}) {
+      expect_refused({"export", "--format", "timed-json", "-m", map, plan, flag, bad}, flag);
+    }
+  }
+  const std::string long_line = dir.file("long.tasks", "tasks 1\n1 " + std::string(300, '7') + ".5\n");
+  expect_refused({"lifelong", "-m", map, "-i", scen, "-N", "2", "--tasks", long_line, "--steps", "5", "-o", result},
+                 "long.tasks:2: x and y must be integers");
+}
+
 }  // namespace
 }  // namespace mawpf

@@ -63,9 +63,9 @@ LifelongOutcome lifelong_files(const std::string& map, const std::string& scen, 
                                const std::vector<std::string>& args) {
   cli::LifelongFlags f = parse_lifelong_flags(args, agents);
   py::gil_scoped_release release;
-  auto grid = cli::load_shared_map(map);
-  LifelongOutcome out{{}, build_instance(grid, cli::load_scenario_file(scen), f.agents, f.model.to_params(), f.seed),
-                      load_tasks(tasks, *grid)};
+  auto grid = cli::load_shared_map(map, f.files);
+  LifelongOutcome out{{}, build_instance(grid, cli::load_scenario_file(scen, f.files), f.agents, f.model.to_params(), f.seed),
+                      cli::load_tasks_file(tasks, *grid, f.files)};
   out.instance.map_file = map;
   out.run = cli::run_lifelong_on(out.instance, out.tasks, f, {}, std::cerr);
   return out;

@@ -20,6 +20,10 @@ Scenario load_scenario_file(const std::string& path, const FileFlags& files) {
   return parse_scenario(read_input_file(path, files.max_bytes()), path);
 }
 
+TaskList load_tasks_file(const std::string& path, const Grid& grid, const FileFlags& files) {
+  return parse_tasks(read_input_file(path, files.max_bytes()), path, grid);
+}
+
 ResultFile load_result_file(const std::string& path, const Grid& grid, const FileFlags& files) {
   return parse_result(read_input_file(path, files.max_bytes()), path, grid);
 }

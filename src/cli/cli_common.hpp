@@ -8,6 +8,7 @@
 #include "mawpf/io/file_safety.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
+#include "mawpf/io/tasks.hpp"
 
 #include "mawpf/model/grid.hpp"
 #include "mawpf/model/state.hpp"
@@ -23,6 +24,7 @@ void add_file_flags(CLI::App& app, FileFlags& flags);
 
 std::shared_ptr<const Grid> load_shared_map(const std::string& path, const FileFlags& files = {});
 Scenario load_scenario_file(const std::string& path, const FileFlags& files = {});
+TaskList load_tasks_file(const std::string& path, const Grid& grid, const FileFlags& files = {});
 ResultFile load_result_file(const std::string& path, const Grid& grid, const FileFlags& files = {});
 // Writes text to `path`, replacing it whole or not at all (InputError when it
 // cannot be written); `inputs` are the command's inputs, never overwritten.

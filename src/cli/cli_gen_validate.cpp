@@ -63,7 +63,7 @@ Instance reference_instance(const ValidateFlags& f, std::shared_ptr<const Grid> 
 // A lifelong result (SPEC 8): steps checked, finishes recomputed from the tasks.
 int run_validate_lifelong(const ValidateFlags& f, const ResultFile& result, const Instance& instance, Streams io) {
   if (f.tasks.empty()) throw UsageError(f.result + ": a lifelong result (lifelong=1) needs --tasks to be validated");
-  const TaskList tasks = load_tasks(f.tasks, *instance.grid);
+  const TaskList tasks = load_tasks_file(f.tasks, *instance.grid, f.files);
   const LifelongReport report = validate_lifelong_result(instance, result, tasks.cells);
   if (!report.valid()) {
     io.out << "invalid: " << report.violation->message << "\n";

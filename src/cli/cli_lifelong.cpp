@@ -9,6 +9,7 @@
 #include "cli/cli_common.hpp"
 #include "cli/cli_internal.hpp"
 #include "cli/cli_lifelong.hpp"
+#include "cli/cli_numbers.hpp"
 #include "mawpf/io/file_safety.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
@@ -25,12 +26,18 @@ struct GenTasksFlags {
   std::string map, output;
   int count = 0;
   std::uint64_t seed = 0;
+  FileFlags files;
 };
+
+// Upper bounds of --count and --steps: a task file of 2^26 lines is about
+// 700 MB; a run of 2^24 steps at one agent is a 100 MB result.
+constexpr int kMaxTasks = 1 << 26;
+constexpr int kMaxSteps = 1 << 24;
 
 int run_gen_tasks(const GenTasksFlags& f, Streams io) {
   if (f.count < 1) throw UsageError("--count must be at least 1");
   refuse_output_over_input(f.output, {f.map});
-  auto grid = load_shared_map(f.map);
+  auto grid = load_shared_map(f.map, f.files);
   write_text_file(f.output, format_tasks(*grid, generate_tasks(*grid, f.count, f.seed)), {f.map});
   io.out << "wrote " << f.count << " tasks to " << f.output << "\n";
   return 0;
@@ -130,10 +137,11 @@ Keys lifelong_keys(const LifelongFlags& f, const lifelong::LifelongResult& r) {
 int run_lifelong(const LifelongFlags& f, Streams io) {
   check_lifelong_flags(f);
   refuse_output_over_input(f.output, {f.map, f.scen, f.tasks});  // before any work
-  auto grid = load_shared_map(f.map);
-  Instance instance = build_instance(grid, load_scenario_file(f.scen), f.agents, f.model.to_params(), f.seed);
+  auto grid = load_shared_map(f.map, f.files);
+  Instance instance =
+      build_instance(grid, load_scenario_file(f.scen, f.files), f.agents, f.model.to_params(), f.seed);
   instance.map_file = f.map;
-  const TaskList tasks = load_tasks(f.tasks, *grid);
+  const TaskList tasks = load_tasks_file(f.tasks, *grid, f.files);
   Progress progress(io.err, f.verbosity, f.params.steps);
   LifelongRun run = run_lifelong_on(
       instance, tasks, f, [&](const lifelong::StepInfo& s) { progress.update(s); }, io.err);
@@ -194,40 +202,53 @@ LifelongRun run_lifelong_on(const Instance& instance, const TaskList& tasks, con
 Action add_gen_tasks(CLI::App& app) {
   auto flags = std::make_shared<GenTasksFlags>();
   app.add_option("-m,--map", flags->map, "MovingAI map file")->required();
-  app.add_option("--count", flags->count, "number of tasks")->required();
-  app.add_option("--seed", flags->seed, "random seed (same seed, same file)")->capture_default_str();
+  app.add_option("--count", flags->count, "number of tasks")->required()->transform(strict_int(1, kMaxTasks));
+  app.add_option("--seed", flags->seed, "random seed (same seed, same file)")
+      ->capture_default_str()
+      ->transform(strict_seed());
   app.add_option("-o,--output", flags->output, "task file to write")->required();
+  add_file_flags(app, flags->files);
   return [flags](Streams io) { return run_gen_tasks(*flags, io); };
 }
 
 void add_lifelong_setup_flags(CLI::App& app, LifelongFlags& f) {
   lifelong::LifelongParams& p = f.params;
-  app.add_option("--steps", p.steps, "steps T of the run")->required();
+  app.add_option("--steps", p.steps, "steps T of the run")->required()->transform(strict_int(1, kMaxSteps));
   app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
-      ->capture_default_str();
-  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")->capture_default_str();
-  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")->capture_default_str();
+      ->capture_default_str()
+      ->transform(strict_seed());
+  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")
+      ->capture_default_str()
+      ->transform(strict_int(1, ModelParams::kMaxVmax));
+  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")
+      ->capture_default_str()
+      ->transform(strict_int(1, ModelParams::kMaxTrot));
   app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
       ->capture_default_str()
       ->check(CLI::IsMember({"forbid", "allow"}));
-  app.add_option("--step-time", p.step_time_ms, "planning budget per step in milliseconds")->capture_default_str();
+  app.add_option("--step-time", p.step_time_ms, "planning budget per step in milliseconds")
+      ->capture_default_str()
+      ->transform(strict_positive("milliseconds"));
   app.add_option("--horizon", p.pibt.horizon, "horizon L of PIBT for MAWPF")
       ->capture_default_str()
-      ->check(CLI::Range(1, 32));
+      ->transform(strict_int(1, 32));
   app.add_option("--prefetch", p.prefetch, "upcoming tasks whose tables a second thread builds ahead (0: off)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1 << 20));
+      ->transform(strict_int(0, 1 << 20));
   app.add_option("--table-cache-mb", p.table_cache_mb, "memory for idle goal tables (LRU)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1 << 20));
+      ->transform(strict_int(0, 1 << 20));
   app.add_option("--max-fallback", p.max_fallback, "steps in a row taken from the last plan when over budget")
       ->capture_default_str()
-      ->check(CLI::Range(0, 31));
+      ->transform(strict_int(0, 31));
   app.add_option("--stuck-window", p.stuck_window, "steps without progress that make an agent stuck")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(strict_int(1, 1 << 30));
   app.add_flag("--no-unstick", f.no_unstick, "count stuck agents but do not boost them");
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent; 1: summary and progress; 2: one line per step)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(strict_int(0, 9));
+  add_file_flags(app, f.files);
 }
 
 Action add_lifelong(CLI::App& app) {
@@ -235,7 +256,9 @@ Action add_lifelong(CLI::App& app) {
   LifelongFlags& f = *flags;
   app.add_option("-m,--map", f.map, "MovingAI map file")->required();
   app.add_option("-i,--scen", f.scen, "scenario file: the starts (its goals are not used)")->required();
-  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")->required();
+  app.add_option("-N,--agents", f.agents, "number of agents (the first N lines)")
+      ->required()
+      ->transform(strict_int(1, kMaxAgents));
   app.add_option("--tasks", f.tasks, "task file (SPEC 8)")->required();
   app.add_option("-o,--output", f.output, "result file")->capture_default_str();
   add_lifelong_setup_flags(app, f);

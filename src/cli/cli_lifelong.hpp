@@ -25,6 +25,7 @@ struct LifelongFlags {
   std::uint64_t seed = 0;
   int verbosity = 0;
   ModelFlags model;
+  FileFlags files;
   lifelong::LifelongParams params;  // its `unstick` is set from no_unstick by planner_params()
   bool no_unstick = false;          // a plain bool flag, so that --no-unstick=false means what it says
   lifelong::LifelongParams planner_params() const {

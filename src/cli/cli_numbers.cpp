@@ -1,5 +1,6 @@
 #include "cli/cli_numbers.hpp"
 
+#include <cctype>
 #include <cstdio>
 
 #include "mawpf/io/text.hpp"
@@ -29,17 +30,21 @@ CLI::Validator strict_seed() {
       "UINT64");
 }
 
-CLI::Validator strict_seconds() {
+CLI::Validator strict_positive(const std::string& unit) {
+  std::string upper = unit;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [unit](std::string& text) -> std::string {
         const auto value = parse_double(text);
-        if (!value || !(*value > 0)) return "must be a finite number of seconds > 0, got " + quote(text);
+        if (!value || !(*value > 0)) return "must be a finite number of " + unit + " > 0, got " + quote(text);
         char canonical[40];
         std::snprintf(canonical, sizeof canonical, "%.17g", *value);
         text = canonical;
         return {};
       },
-      "SECONDS > 0");
+      upper + " > 0");
 }
+
+CLI::Validator strict_seconds() { return strict_positive("seconds"); }
 
 }  // namespace mawpf::cli

@@ -55,22 +55,22 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   bind(app.add_option("--anytime-iterations", f.params.lacam.anytime_iterations,
                       "lacam --anytime: stop after this many rounds (0: at the time limit)")
            ->capture_default_str()
-           ->check(CLI::Range(0, 1 << 30)),
+           ->transform(strict_int(0, 1 << 30)),
        {"lacam"});
   bind(app.add_option("--refine-neighbor-size", f.params.lacam.refine_neighbor_size,
                       "lacam --anytime: agents replanned per refinement iteration")
            ->capture_default_str()
-           ->check(CLI::Range(1, 1 << 20)),
+           ->transform(strict_int(1, 1 << 20)),
        {"lacam"});
   bind(app.add_option("--refine-slack", f.params.lacam.refine_slack,
                       "lacam --anytime: steps a replanned agent may lose (-1: any)")
            ->capture_default_str()
-           ->check(CLI::Range(-1, 1 << 20)),
+           ->transform(strict_int(-1, 1 << 20)),
        {"lacam"});
   bind(app.add_option("--refine-max-expansions", f.params.lacam.refine_max_expansions,
                       "lacam --anytime: expansions of one replanning search (0: no cap)")
            ->capture_default_str()
-           ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40)),
+           ->transform(strict_int(0, 1LL << 40)),
        {"lacam"});
   bind(app.add_option("--neighborhood", f.neighborhood,
                       "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")

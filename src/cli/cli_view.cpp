@@ -6,6 +6,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/cli_internal.hpp"
+#include "cli/cli_numbers.hpp"
 #include "mawpf/util/error.hpp"
 #include "mawpf/model/instance.hpp"
 #include "mawpf/io/plan_export.hpp"
@@ -29,7 +30,7 @@ struct ViewFlags {
 ValidationReport check_lifelong(const ViewFlags& f, const Instance& instance, const ResultFile& result,
                                 LifelongView& view) {
   if (f.tasks.empty()) return validate_steps(instance, result.plan);
-  const TaskList tasks = load_tasks(f.tasks, *instance.grid);
+  const TaskList tasks = load_tasks_file(f.tasks, *instance.grid, f.files);
   const LifelongReport report = validate_lifelong_result(instance, result, tasks.cells);
   const auto n = static_cast<std::size_t>(instance.num_agents());
   for (std::size_t i = 0; i < n; ++i) view.first_task_cell.push_back(i < tasks.cells.size() ? tasks.cells[i] : -1);
@@ -132,10 +133,10 @@ Action add_export(CLI::App& app) {
                "mapf-visualizer: positions only, no headings");
   flags->cell_size = app.add_option("--cell-size", flags->frame.cell_size, "timed-*: metres per cell")
                          ->capture_default_str()
-                         ->check(CLI::PositiveNumber);
+                         ->transform(strict_positive("metres"));
   flags->step_time = app.add_option("--step-time", flags->frame.step_time, "timed-*: seconds per step")
                          ->capture_default_str()
-                         ->check(CLI::PositiveNumber);
+                         ->transform(strict_positive("seconds"));
   add_file_flags(app, flags->files);
   return [flags](Streams io) { return run_export(*flags, io); };
 }

@@ -21,7 +21,7 @@ int parse_task_line(const std::string& line, int line_no, const std::string& fil
   }
   const auto x = parse_int(words[0]);
   const auto y = parse_int(words[1]);
-  if (!x || !y) throw InputError(file, line_no, "x and y must be integers: '" + line + "'");
+  if (!x || !y) throw InputError(file, line_no, "x and y must be integers: " + quote(line));
   const std::string where = "task (" + std::to_string(*x) + "," + std::to_string(*y) + ")";
   if (!grid.inside(*x, *y)) throw InputError(file, line_no, where + " is outside the map");
   if (!grid.passable(*x, *y)) throw InputError(file, line_no, where + " is on a blocked cell");
