@@ -3,7 +3,8 @@
 // in a private temporary folder holding a small map, scenario and result.
 // Contained on purpose: '/' in arguments becomes '_' (no file outside that
 // folder is read or written), and `solve` always gets `-t 0.05` (its own
-// -t/--time-limit arguments are dropped) so no run waits for a long limit.
+// -t/--time-limit arguments are dropped) so no run waits for a long limit;
+// likewise lifelong gets `--steps 3 --step-time 50` and gen-tasks `--count 20`.
 // Every input must end with an exit code and at most an error line: a crash,
 // a sanitizer report or an escaping exception is a find.
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,6 +31,7 @@ void prepare_folder() {
   std::filesystem::create_directories(dir);
   std::filesystem::current_path(dir);
   std::ofstream("m.map") << "type octile\nheight 3\nwidth 6\nmap\n......\n.@@@@.\n......\n";
+  std::ofstream("t.tasks") << "tasks 1\n5 0\n0 0\n5 2\n0 2\n3 0\n";
   std::ofstream("a.scen") << "version 1\n0\tm.map\t6\t3\t0\t0\t5\t2\t9\t0\t180\n0\tm.map\t6\t3\t5\t0\t0\t2\t9\t180\t0\n";
   std::vector<std::string> args = {"mawpf", "solve", "-m", "m.map", "-i", "a.scen", "-N", "2", "--solver", "pp",
                                    "-o", "r.txt"};
@@ -38,8 +41,28 @@ void prepare_folder() {
   mawpf::cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
 }
 
-bool is_time_flag(const std::string& a) {
-  return a.rfind("-t", 0) == 0 || a.rfind("--time-limit", 0) == 0;
+// Drops every `flag VALUE` / `flag=VALUE` of `names` from args and appends
+// `flag fixed`, so that no input asks for a long run (a 10^7-step lifelong run
+// or 6 * 10^7 tasks would be a timeout of the harness, not a fault).
+void pin_flag(std::vector<std::string>& args, std::initializer_list<const char*> names, const std::string& fixed) {
+  std::vector<std::string> kept;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    bool match = false;
+    for (const char* name : names) {
+      const std::string n = name;
+      if (args[i] == n) {
+        ++i;  // and its value
+        match = true;
+      } else if (args[i].rfind(n + "=", 0) == 0 || (n.size() == 2 && args[i].rfind(n, 0) == 0)) {
+        match = true;
+      }
+      if (match) break;
+    }
+    if (!match) kept.push_back(args[i]);
+  }
+  kept.push_back(*names.begin());
+  kept.push_back(fixed);
+  args = kept;
 }
 
 }  // namespace
@@ -58,19 +81,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   args.push_back(current);
-  if (args.size() > 1 && args[1] == "solve") {
-    std::vector<std::string> kept;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      if (is_time_flag(args[i])) {
-        if (args[i] == "-t" || args[i] == "--time-limit") ++i;  // and its value
-        continue;
-      }
-      kept.push_back(args[i]);
-    }
-    kept.push_back("-t");
-    kept.push_back("0.05");
-    args = kept;
+  const std::string command = args.size() > 1 ? args[1] : "";
+  if (command == "solve") pin_flag(args, {"-t", "--time-limit"}, "0.05");
+  if (command == "lifelong") {
+    pin_flag(args, {"--steps"}, "3");
+    pin_flag(args, {"--step-time"}, "50");
   }
+  if (command == "gen-tasks") pin_flag(args, {"--count"}, "20");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   std::ostringstream out, err;

@@ -6,13 +6,13 @@
 # build-fuzz/findings/HARNESS/ and make the script exit 1. Without clang++ it
 # prints a message and exits 0 (scripts/test.sh --fuzz, CI).
 #
-# usage: scripts/fuzz.sh [SECONDS] [HARNESS...]   (harnesses: fuzz_map fuzz_scenario fuzz_result fuzz_cli)
+# usage: scripts/fuzz.sh [SECONDS] [HARNESS...]   (harnesses: fuzz_map fuzz_scenario fuzz_result fuzz_tasks fuzz_cli)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-30}
 shift || true
 HARNESSES=("$@")
-[ ${#HARNESSES[@]} -eq 0 ] && HARNESSES=(fuzz_map fuzz_scenario fuzz_result fuzz_cli)
+[ ${#HARNESSES[@]} -eq 0 ] && HARNESSES=(fuzz_map fuzz_scenario fuzz_result fuzz_tasks fuzz_cli)
 if ! command -v clang++ >/dev/null 2>&1; then
   echo "fuzz: clang++ not found, fuzzing skipped (apt-get install clang)"
   exit 0

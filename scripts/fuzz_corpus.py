@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the seed corpus of the libFuzzer harnesses (fuzz/): a few valid and
-slightly broken maps, scenarios, result files and command lines, so that the
+slightly broken maps, scenarios, result files, task files and command lines, so that the
 fuzzers start from the formats' shape instead of from nothing. The result
 seeds are real results of `mawpf solve` on the harnesses' 6 x 3 map when
 --mawpf is given. Same output every run.
@@ -50,8 +50,24 @@ def scenarios():
     }
 
 
+def task_files():
+    return {
+        "plain": "tasks 1\n1 0\n4 0\n7 2\n3 3\n0 0\n",
+        "comments": "tasks 1\n# errands\n\n4 0\n  2 2  \n",
+        "crlf": "tasks 1\r\n4 0\r\n1 0\r\n",
+        "repeats": "tasks 1\n4 0\n4 0\n4 0\n0 0\n",
+        "blocked": "tasks 1\n1 1\n",
+        "outside": "tasks 1\n8 0\n-1 2\n",
+        "hex": "tasks 1\n0x1 0\n",
+        "no-header": "4 0\n",
+    }
+
+
 def commands():
     return {
+        "lifelong": "lifelong\n-m\nm.map\n-i\na.scen\n-N\n2\n--tasks\nt.tasks\n--steps\n3\n-o\nl.txt",
+        "gen-tasks": "gen-tasks\n-m\nm.map\n--count\n20\n--seed\n4\n-o\ng.tasks",
+        "validate-tasks": "validate\n-m\nm.map\nl.txt\n-i\na.scen\n--tasks\nt.tasks",
         "solve": "solve\n-m\nm.map\n-i\na.scen\n-N\n2\n--solver\npp\n-o\nout.txt",
         "solve-lacam": "solve\n-m\nm.map\n-i\na.scen\n-N\n2\n--seed\n7\n--vmax\n1\n--trot\n3\n-o\nout.txt",
         "validate": "validate\n-m\nm.map\nr.txt\n-i\na.scen\n--check-lb",
@@ -88,7 +104,7 @@ def main():
     p.add_argument("--mawpf")
     a = p.parse_args()
     sets = {"fuzz_map": maps(), "fuzz_scenario": scenarios(), "fuzz_result": results(a.mawpf),
-            "fuzz_cli": commands()}
+            "fuzz_cli": commands(), "fuzz_tasks": task_files()}
     for harness, seeds in sets.items():
         d = os.path.join(a.outdir, harness)
         os.makedirs(d, exist_ok=True)
