@@ -13,6 +13,7 @@ option(MAWPF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(MAWPF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MAWPF_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+option(MAWPF_TSAN "Build with ThreadSanitizer (the threaded parts: table warm-up, lifelong build-ahead)" OFF)
 option(MAWPF_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; ASan+UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -26,6 +27,9 @@ if(MAWPF_FUZZ)
 elseif(MAWPF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+elseif(MAWPF_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(CLI11 REQUIRED)
