@@ -25,6 +25,7 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       generator_(instance, dist_, options.params.pibt, options.seed, &options.deadline),
       rng_(options.seed ^ 0x6c6163616d4d4157ULL),
       explored_(1024, ConfigKeyHash{this}, ConfigKeyEq{this}),
+      progress_(options),
       star_on_(options.params.lacam.anytime &&
                options.params.lacam.anytime_mode != AnytimeMode::kRefine) {
   patience_ = options.params.lacam.initial_patience;
@@ -99,6 +100,20 @@ void Search::watch_progress(std::int32_t created) {
   since_best_ = 0;
   patience_ *= 2;
   best_h_ = std::numeric_limits<long long>::max();
+}
+
+ProgressSnapshot Search::snapshot() const {
+  ProgressSnapshot s;
+  s.hl_nodes = static_cast<long long>(nodes_.size());
+  s.pibt_calls = generator_.stats().pibt_calls;
+  s.restarts = restarts_;
+  s.best_h = best_h_ == std::numeric_limits<long long>::max() ? -1 : best_h_;
+  s.agents = n_;
+  if (!open_.empty()) {
+    const std::uint32_t* p = packed(open_.back());
+    for (int i = 0; i < n_; ++i) s.at_goal += p[i] == model_->index(instance_->goals[i]) ? 1 : 0;
+  }
+  return s;
 }
 
 bool Search::is_goal(std::int32_t id) const {
@@ -203,13 +218,16 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
 
 Result Search::run() {
   if (!generator_.ready()) return finish(SolveStatus::kTimeout, {});  // stopped at the deadline
+  progress_.note("distance tables of " + std::to_string(n_) + " agents ...");
   if (const auto stop = setup_.prepare()) return finish(*stop, {});
+  progress_.note("distance tables ready");
   add_node({instance_->starts}, -1);
   while (!open_.empty()) {
     if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
     const std::int32_t id = open_.back();
     if (is_goal(id)) return solved(id);
     step(id);
+    if (progress_.due()) progress_.print(snapshot());
   }
   return finish(SolveStatus::kUnsolvable, {});
 }

@@ -11,6 +11,7 @@
 
 #include "mawpf/search/distance_table.hpp"
 #include "mawpf/solvers/solver.hpp"
+#include "solvers/lacam/progress.hpp"
 #include "solvers/lacam/lacam_star.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
 #include "solvers/solver_setup.hpp"
@@ -67,6 +68,7 @@ class Search {
   Result solved(std::int32_t goal);
   std::vector<Config> star_search(long long budget, long long best_soc);
   void watch_progress(std::int32_t created);
+  ProgressSnapshot snapshot() const;
   bool is_goal(std::int32_t id) const;
   void load_top(std::int32_t id);
   int collect_constraints(std::int32_t id, std::size_t low);
@@ -110,6 +112,7 @@ class Search {
   long long calls_seen_ = 0;
   long long best_h_ = std::numeric_limits<long long>::max();
   long long restarts_ = 0;
+  Progress progress_;  // the -v 1 line, about once a second
 
   // --anytime with LaCAM*: g-values and known edges from the start (the
   // search itself is unchanged until the first solution), rewiring after it.
