@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <deque>
 #include <limits>
+#include <memory>
 #include <random>
 #include <unordered_set>
 
+#include "mawpf/util/background_release.hpp"
 #include "mawpf/util/hash.hpp"
 #include "mawpf/util/shuffle.hpp"
 #include "solvers/lacam/lacam_search.hpp"
@@ -254,8 +256,12 @@ void Search::step(std::int32_t id) {
 }  // namespace detail
 
 Result solve(const Instance& instance, const SolveOptions& options) {
-  detail::Search search(instance, options);
-  return search.run();
+  auto search = std::make_unique<detail::Search>(instance, options);
+  Result result = search->run();
+  // The explored configurations and the generator's caches can be hundreds
+  // of MB: freed off the critical path, so the result is not held up (SPEC 7).
+  release_in_background(std::move(search));
+  return result;
 }
 
 }  // namespace mawpf::lacam

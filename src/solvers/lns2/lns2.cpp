@@ -3,12 +3,14 @@
 #include "mawpf/solvers/lns2.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
 
 #include "mawpf/search/reservation_table.hpp"
 #include "mawpf/search/space_time_astar.hpp"
+#include "mawpf/util/background_release.hpp"
 #include "mawpf/util/shuffle.hpp"
 #include "solvers/lns2/collision_graph.hpp"
 #include "solvers/lns2/lns_neighborhood.hpp"
@@ -353,7 +355,10 @@ Result Solver::run() {
 }  // namespace
 
 Result solve(const Instance& instance, const SolveOptions& options) {
-  return Solver(instance, options).run();
+  auto solver = std::make_unique<Solver>(instance, options);
+  Result result = solver->run();
+  release_in_background(std::move(solver));  // freed off the critical path (SPEC 7)
+  return result;
 }
 
 }  // namespace mawpf::lns2
