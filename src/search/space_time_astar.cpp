@@ -1,6 +1,7 @@
 #include "mawpf/search/space_time_astar.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <queue>
 #include <vector>
@@ -57,6 +58,7 @@ class Search {
         hold_time_(table.earliest_hold_time(agent, goal_.cell)),
         t_static_(table.max_time() + 1),
         max_cost_(limits.max_cost < 0 ? std::numeric_limits<int>::max() : limits.max_cost),
+        weight16_(static_cast<int>(std::lround(std::max(1.0, limits.weight) * 16))),
         max_expansions_(limits.max_expansions > 0 ? limits.max_expansions
                                                   : std::numeric_limits<std::int64_t>::max()) {}
 
@@ -71,6 +73,12 @@ class Search {
   // f = max(g + h, hold time): the agent cannot finish before its hold time,
   // and this keeps the heuristic consistent.
   std::int32_t f_value(int g, int h) const { return std::max(g + h, hold_time_); }
+  // The order of the open list: f itself, or with limits.weight w > 1 the
+  // weighted max(g + w h, hold time) in 1/16 steps (f_value still bounds the cost).
+  std::int32_t priority(int g, int h) const {
+    if (weight16_ == 16) return f_value(g, h);
+    return std::max(16 * g + weight16_ * h, 16 * hold_time_);
+  }
   void push(const AgentState& s, int t, int parent, int h);
   void expand(int index);
   Path reconstruct(int index) const;
@@ -84,6 +92,7 @@ class Search {
   const int hold_time_;
   const int t_static_;
   const int max_cost_;
+  const int weight16_;
   const std::int64_t max_expansions_;
   std::vector<Node> nodes_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
@@ -92,6 +101,8 @@ class Search {
 };
 
 void Search::push(const AgentState& s, int t, int parent, int h) {
+  // Paths through this node cost at least f: none of them is wanted.
+  if (weight16_ != 16 && f_value(t, h) > max_cost_) return;
   const auto [seen, inserted] = seen_.try_emplace(key(s, t), Seen{t, false});
   if (!inserted) {
     // Only merged layers (t >= T_static) can be reached again with a smaller g.
@@ -99,7 +110,7 @@ void Search::push(const AgentState& s, int t, int parent, int h) {
     seen->g = t;
   }
   nodes_.push_back(Node{s, t, parent});
-  open_.push(OpenEntry{f_value(t, h), h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
+  open_.push(OpenEntry{priority(t, h), h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
   ++result_.generated;
 }
 
@@ -129,7 +140,7 @@ AStarResult Search::run(const AgentState& start) {
   while (!open_.empty()) {
     const OpenEntry top = open_.top();
     // f is a lower bound on the cost of every path left.
-    if (top.f > max_cost_ || result_.expansions >= max_expansions_) break;
+    if ((weight16_ == 16 && top.f > max_cost_) || result_.expansions >= max_expansions_) break;
     open_.pop();
     const Node& node = nodes_[top.node];
     Seen& seen = seen_.at(key(node.state, node.t));

@@ -37,9 +37,14 @@ struct AStarResult {
 // refinement): with max_cost >= 0 only paths that end (and hold the goal) by
 // t = max_cost are sought, kNoPath as soon as the least f exceeds it; with
 // max_expansions > 0 the search gives up (kNoPath) after that many expansions.
+//
+// With weight w > 1 the open list is ordered by max(g + w h, hold time)
+// (weighted A*): paths cost at most about w times the optimum, found with far
+// fewer expansions; max_cost still prunes by the unweighted f.
 struct AStarLimits {
   int max_cost = -1;
   std::int64_t max_expansions = 0;
+  double weight = 1.0;
 };
 AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
                              const ReservationTable& table, int agent, const AgentState& start,

@@ -70,6 +70,7 @@ struct LacamParams {
   // A replanned agent may end at most this much later than before (< 0: any
   // amount the neighbourhood's SoC allows); small values fail hopeless searches early.
   int refine_slack = -1;
+  double refine_weight = 3.0;  // weighted A* in refinement (1: plain A*; 3 ~ 5 > 2 > 1.5 > 1 measured)
   double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
   double refine_decay = 0.01;
 };

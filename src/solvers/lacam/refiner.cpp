@@ -26,6 +26,7 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       size_(std::max(1, std::min(params.refine_neighbor_size, instance.num_agents()))),
       max_expansions_(params.refine_max_expansions),
       slack_(params.refine_slack < 0 ? 1 << 20 : params.refine_slack),
+      weight_(params.refine_weight),
       table_(*instance.model),
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
@@ -153,7 +154,7 @@ bool Refiner::step(const Deadline& deadline) {
     }
     AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
                                      instance_.starts[a], deadline,
-                                     AStarLimits{static_cast<int>(budget), max_expansions_});
+                                     AStarLimits{static_cast<int>(budget), max_expansions_, weight_});
     expansions_ += r.expansions;
     if (r.status != AStarStatus::kFound) {
       complete = false;
@@ -180,3 +181,4 @@ bool Refiner::step(const Deadline& deadline) {
 }
 
 }  // namespace mawpf::lacam
+

@@ -59,6 +59,7 @@ class Refiner {
   const int size_;
   const std::int64_t max_expansions_;
   const int slack_;
+  const double weight_;
   ReservationTable table_;
   PathPool pool_;
   CollisionGraph graph_;  // empty: refinement keeps plans collision-free
