@@ -67,6 +67,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->check(CLI::Range(-1, 1 << 20)),
        {"lacam"});
+  bind(app.add_option("--anytime-star-share", f.params.lacam.star_share,
+                      "lacam --anytime: share of the time for LaCAM* when bounded by time")
+           ->capture_default_str()
+           ->check(CLI::Range(0.0, 1.0)),
+       {"lacam"});
   bind(app.add_option("--refine-weight", f.params.lacam.refine_weight,
                       "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
            ->capture_default_str()

@@ -62,6 +62,9 @@ struct LacamParams {
   // iterations each); 0: until the deadline. Makes anytime runs reproducible.
   int anytime_iterations = 0;
   int star_quantum = 16;          // LaCAM* high-level iterations per anytime round
+  // Bounded by time (anytime_iterations 0), LaCAM* runs only while its share of
+  // the anytime phase's time is at most this (refinement gets the rest).
+  double star_share = 0.1;
   int refine_neighbor_size = 2;   // agents replanned per refinement iteration (2 > 4 > 8 measured)
   // Expansions of one replanning search before it gives up (0: none). Where
   // another agent crosses a goal late, the hold time flattens f and proving a

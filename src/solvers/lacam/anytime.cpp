@@ -8,6 +8,12 @@
 
 namespace mawpf::lacam {
 
+namespace {
+bool refine_done_or_absent(const std::optional<Refiner>& refiner) {
+  return !refiner || refiner->optimal();
+}
+}  // namespace
+
 long long sum_of_costs(const std::vector<Config>& plan, const Config& goals) {
   const std::vector<int> costs = agent_costs(plan, goals);
   return std::accumulate(costs.begin(), costs.end(), 0LL);
@@ -34,8 +40,16 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
   }
   long long rounds = 0, star_improvements = 0;
   bool star_done = !use_star;
-  while (!deadline.expired() && (params.anytime_iterations <= 0 || rounds < params.anytime_iterations)) {
-    if (!star_done) {
+  // Bounded by the clock, LaCAM* gets star_share of the time (its high-level
+  // iterations cost far more than a refinement iteration); bounded by rounds,
+  // every round runs both, so that the run is reproducible.
+  const bool by_time = params.anytime_iterations <= 0;
+  double star_ms = 0, refine_ms = 0;
+  while (!deadline.expired() && (by_time || rounds < params.anytime_iterations)) {
+    const bool star_turn =
+        !by_time || refine_done_or_absent(refiner) || star_ms <= params.star_share * (star_ms + refine_ms);
+    if (!star_done && star_turn) {
+      const double t0 = deadline.elapsed_ms();
       std::vector<Config> found = star->search(std::max(1, params.star_quantum), best);
       star_done = star->exhausted();
       const long long soc = found.empty() ? best : sum_of_costs(found, instance.goals);
@@ -46,14 +60,18 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
         plan = std::move(found);
         sample();
       }
+      star_ms += deadline.elapsed_ms() - t0;
     }
-    const bool refine_done = !refiner || refiner->optimal();
-    if (!refine_done && refiner->step(deadline) && refiner->soc() < best) {
-      best = refiner->soc();
-      sample();
+    if (!refine_done_or_absent(refiner)) {
+      const double t0 = deadline.elapsed_ms();
+      if (refiner->step(deadline) && refiner->soc() < best) {
+        best = refiner->soc();
+        sample();
+      }
+      refine_ms += deadline.elapsed_ms() - t0;
     }
     ++rounds;
-    if (star_done && (!refiner || refiner->optimal())) break;
+    if (star_done && refine_done_or_absent(refiner)) break;
   }
   if (refiner && refiner->soc() <= best) plan = refiner->plan();
   stats.set("soc_over_time", curve);
