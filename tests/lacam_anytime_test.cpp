@@ -7,6 +7,9 @@
 #include <string>
 
 #include "mawpf/io/scenario.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/search/reservation_table.hpp"
+#include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/lacam.hpp"
 #include "mawpf/validate/validator.hpp"
 #include "solvers/lacam/lacam_star.hpp"
@@ -83,6 +86,65 @@ TEST(LacamAnytime, StarExhaustsSmallInstance) {
   expect_valid(instance, r);
   EXPECT_LT(stat(r, "anytime_rounds"), 1000000);
   EXPECT_LE(soc(instance, r), stat(r, "first_solution_soc"));
+}
+
+// The refinement's weighted A* (AStarLimits::weight): agents planned one by
+// one against the same table (prioritized planning), each weighted path is
+// free in the table, ends at the goal no earlier than its hold time, is no
+// shorter than the optimal one and respects max_cost; in all the weighted
+// searches expand fewer nodes.
+TEST(LacamAnytime, WeightedSpaceTimeAStar) {
+  const Instance instance = generated("random-32-32-20", 40, 3);
+  DistanceTables tables(instance);
+  ReservationTable table(*instance.model);
+  std::int64_t plain_expansions = 0, weighted_expansions = 0;
+  int found = 0;
+  for (int a = 0; a < instance.num_agents(); ++a) {
+    SCOPED_TRACE(a);
+    const AStarResult plain = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                               instance.starts[a], Deadline());
+    if (plain.status != AStarStatus::kFound) continue;
+    const int optimum = static_cast<int>(plain.path.size()) - 1;
+    const AStarLimits limits{optimum + 10, 0, 3.0};
+    const AStarResult w = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                           instance.starts[a], Deadline(), limits);
+    ASSERT_EQ(w.status, AStarStatus::kFound);
+    const int cost = static_cast<int>(w.path.size()) - 1;
+    EXPECT_GE(cost, optimum);
+    EXPECT_LE(cost, optimum + 10);
+    EXPECT_GE(cost, table.earliest_hold_time(a, instance.goals[a].cell));
+    EXPECT_EQ(w.path.front(), instance.starts[a]);
+    EXPECT_EQ(w.path.back(), instance.goals[a]);
+    for (std::size_t t = 0; t + 1 < w.path.size(); ++t) {
+      EXPECT_TRUE(table.is_step_free(a, static_cast<int>(t), w.path[t], w.path[t + 1]));
+    }
+    // Below the optimum there is no path, weighted or not.
+    const AStarResult none = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                              instance.starts[a], Deadline(),
+                                              AStarLimits{optimum - 1, 0, 3.0});
+    EXPECT_NE(none.status, AStarStatus::kFound);
+    plain_expansions += plain.expansions;
+    weighted_expansions += w.expansions;
+    ++found;
+    table.reserve_path(a, w.path);
+  }
+  EXPECT_GT(found, instance.num_agents() / 2);
+  EXPECT_LT(weighted_expansions, plain_expansions);
+}
+
+// Bounded by the clock, LaCAM* runs in only part of the rounds (star_share);
+// bounded by rounds, in every one.
+TEST(LacamAnytime, StarShareBoundsLacamStarByTime) {
+  const Instance instance = generated("random-32-32-20", 70, 2);
+  SolveOptions timed = anytime_options(9, AnytimeMode::kBoth, 0);
+  timed.deadline = Deadline(1500);
+  const Result r = lacam::solve(instance, timed);
+  expect_valid(instance, r);
+  EXPECT_GE(stat(r, "star_rounds"), 1);
+  EXPECT_LT(stat(r, "star_rounds"), stat(r, "anytime_rounds"));
+  const Result bounded = lacam::solve(instance, anytime_options(9, AnytimeMode::kBoth, 40));
+  expect_valid(instance, bounded);
+  EXPECT_EQ(stat(bounded, "star_rounds"), 40);
 }
 
 TEST(LacamAnytime, EdgeLossCountsAgentsNotResting) {

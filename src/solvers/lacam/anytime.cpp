@@ -38,7 +38,7 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
     refiner.emplace(instance, tables, params, options.seed);
     refiner->load(plan);
   }
-  long long rounds = 0, star_improvements = 0;
+  long long rounds = 0, star_rounds = 0, star_improvements = 0;
   bool star_done = !use_star;
   // Bounded by the clock, LaCAM* gets star_share of the time (its high-level
   // iterations cost far more than a refinement iteration); bounded by rounds,
@@ -50,6 +50,7 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
         !by_time || refine_done_or_absent(refiner) || star_ms <= params.star_share * (star_ms + refine_ms);
     if (!star_done && star_turn) {
       const double t0 = deadline.elapsed_ms();
+      ++star_rounds;
       std::vector<Config> found = star->search(std::max(1, params.star_quantum), best);
       star_done = star->exhausted();
       const long long soc = found.empty() ? best : sum_of_costs(found, instance.goals);
@@ -76,6 +77,7 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
   if (refiner && refiner->soc() <= best) plan = refiner->plan();
   stats.set("soc_over_time", curve);
   stats.set("anytime_rounds", rounds);
+  stats.set("star_rounds", star_rounds);
   stats.set("star_improvements", star_improvements);
   if (refiner) {
     stats.set("refine_iterations", refiner->iterations());

@@ -5,14 +5,16 @@
 //    rewiring and pruning against the best SoC known;
 //  - refinement (refiner.hpp): LNS with the MAWPF space-time A* on the best plan.
 // A round is one refinement iteration and `star_quantum` LaCAM* iterations
-// (mode both), or one of them alone. A cheaper plan from the search replaces the
+// (mode both), or one of them alone; bounded by the clock instead of rounds,
+// mode both skips LaCAM* in a round while its share of the time spent exceeds
+// LacamParams::star_share. A cheaper plan from the search replaces the
 // refiner's plan; refinement lowers the bound that the search prunes with.
 // Everything runs on the calling thread in a fixed order, so a run bounded
 // by rounds is reproducible.
 //
 // Result::stats added: first_solution_ms, first_solution_soc, soc_over_time
 // ("ms:soc;..." at the first solution and at every improvement),
-// anytime_rounds, star_improvements, refine_iterations, refine_improvements,
+// anytime_rounds, star_rounds (rounds in which LaCAM* ran), star_improvements, refine_iterations, refine_improvements,
 // refine_expansions, refine_weights.
 #include <functional>
 #include <vector>

@@ -4,6 +4,8 @@
 // neighbourhood of agents, replan them one by one in a random order against
 // everyone else's fixed paths (hard constraints, reservation table), keep the
 // new paths when every agent found one and SoC did not grow, else restore.
+// The replanning A* is weighted (LacamParams::refine_weight): an improvement
+// needs any path within the cost left, not a proof of optimality.
 //
 // Neighbourhoods, chosen by LNS2's adaptive weights: a random walk from the
 // most delayed agent that was not a seed yet (a walk only through states from
