@@ -72,6 +72,15 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->check(CLI::Range(0.0, 1.0)),
        {"lacam"});
+  bind(app.add_option("--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
+                      "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)")
+           ->capture_default_str(),
+       {"lacam"});
+  bind(app.add_option("--refine-cap-growth", f.params.lacam.refine_cap_growth,
+                      "lacam --anytime: factor up to which stagnation raises the expansion cap (1: off)")
+           ->capture_default_str()
+           ->check(CLI::Range(1, 1 << 20)),
+       {"lacam"});
   bind(app.add_option("--refine-weight", f.params.lacam.refine_weight,
                       "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
            ->capture_default_str()

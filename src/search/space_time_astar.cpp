@@ -59,6 +59,7 @@ class Search {
         t_static_(table.max_time() + 1),
         max_cost_(limits.max_cost < 0 ? std::numeric_limits<int>::max() : limits.max_cost),
         weight16_(static_cast<int>(std::lround(std::max(1.0, limits.weight) * 16))),
+        wait_jumps_(limits.wait_jumps),
         max_expansions_(limits.max_expansions > 0 ? limits.max_expansions
                                                   : std::numeric_limits<std::int64_t>::max()) {}
 
@@ -79,7 +80,8 @@ class Search {
     if (weight16_ == 16) return f_value(g, h);
     return std::max(16 * g + weight16_ * h, 16 * hold_time_);
   }
-  void push(const AgentState& s, int t, int parent, int h);
+  void push(const AgentState& s, int t, int parent, int h, bool plateau = false);
+  void push_wait_jump(const Node& node, int index);
   void expand(int index);
   Path reconstruct(int index) const;
 
@@ -93,6 +95,7 @@ class Search {
   const int t_static_;
   const int max_cost_;
   const int weight16_;
+  const bool wait_jumps_;
   const std::int64_t max_expansions_;
   std::vector<Node> nodes_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
@@ -100,7 +103,7 @@ class Search {
   AStarResult result_;
 };
 
-void Search::push(const AgentState& s, int t, int parent, int h) {
+void Search::push(const AgentState& s, int t, int parent, int h, bool plateau) {
   // Paths through this node cost at least f: none of them is wanted.
   if (weight16_ != 16 && f_value(t, h) > max_cost_) return;
   const auto [seen, inserted] = seen_.try_emplace(key(s, t), Seen{t, false});
@@ -110,12 +113,29 @@ void Search::push(const AgentState& s, int t, int parent, int h) {
     seen->g = t;
   }
   nodes_.push_back(Node{s, t, parent});
-  open_.push(OpenEntry{priority(t, h), h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
+  const std::int32_t order = plateau ? std::min(priority(t, h), priority(hold_time_, 0)) : priority(t, h);
+  open_.push(OpenEntry{order, h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
   ++result_.generated;
+}
+
+// SIPP-like wait on the hold-time plateau: an agent at rest on a cell that no
+// other agent uses at or after t can wait there as long as it likes, so one
+// node jumps to the latest useful time H - h (f stays H); without it the
+// search advances one step per node and cannot reach a hold time in the
+// thousands of steps within its expansion cap.
+void Search::push_wait_jump(const Node& node, int index) {
+  if (node.state.speed != 0) return;
+  const int h = to_goal_.get(node.state);
+  const int target = hold_time_ - h;
+  if (target <= node.t + 1 || table_.last_reserved_step(node.state.cell) >= node.t) return;
+  const int holder = table_.goal_holder(node.state.cell);
+  if (holder >= 0 && holder != agent_) return;
+  push(node.state, target, index, h, /*plateau=*/true);
 }
 
 void Search::expand(int index) {
   const Node node = nodes_[index];  // copy: push() may reallocate nodes_
+  if (wait_jumps_) push_wait_jump(node, index);
   model_.for_each_successor(node.state, [&](const AgentState& next) {
     const std::uint16_t h = to_goal_.get(next);
     // Unreachable covers dead ends too: a state without a free stop path
@@ -128,7 +148,14 @@ void Search::expand(int index) {
 
 Path Search::reconstruct(int index) const {
   Path path;
-  for (int i = index; i >= 0; i = nodes_[i].parent) path.push_back(nodes_[i].state);
+  for (int i = index; i >= 0; i = nodes_[i].parent) {
+    path.push_back(nodes_[i].state);
+    // A wait jump: the parent's state at every step in between.
+    const int p = nodes_[i].parent;
+    if (p >= 0) {
+      for (int t = nodes_[p].t + 1; t < nodes_[i].t; ++t) path.push_back(nodes_[p].state);
+    }
+  }
   std::reverse(path.begin(), path.end());
   return path;
 }

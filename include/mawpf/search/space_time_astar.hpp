@@ -45,6 +45,9 @@ struct AStarLimits {
   int max_cost = -1;
   std::int64_t max_expansions = 0;
   double weight = 1.0;
+  // Wait jumps on the goal's hold-time plateau (resting on a cell that nobody
+  // uses any more is one node up to t = hold time - h); off: one node per step.
+  bool wait_jumps = false;
 };
 AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
                              const ReservationTable& table, int agent, const AgentState& start,

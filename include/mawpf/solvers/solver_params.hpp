@@ -70,9 +70,13 @@ struct LacamParams {
   // another agent crosses a goal late, the hold time flattens f and proving a
   // path optimal means expanding the whole space-time volume before it.
   std::int64_t refine_max_expansions = 8000;
+  // A seed whose neighbourhood hit the cap gets 4 times the cap next time, up
+  // to this factor; a neighbourhood within the cap resets it (1: fixed cap).
+  int refine_cap_growth = 32;
   // A replanned agent may end at most this much later than before (< 0: any
   // amount the neighbourhood's SoC allows); small values fail hopeless searches early.
   int refine_slack = -1;
+  bool refine_wait_jumps = true;  // SIPP-like waits on the hold-time plateau (space_time_astar.hpp)
   double refine_weight = 3.0;  // weighted A* in refinement (1: plain A*; 3 ~ 5 > 2 > 1.5 > 1 measured)
   double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
   double refine_decay = 0.01;

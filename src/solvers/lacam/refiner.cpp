@@ -27,6 +27,8 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       max_expansions_(params.refine_max_expansions),
       slack_(params.refine_slack < 0 ? 1 << 20 : params.refine_slack),
       weight_(params.refine_weight),
+      cap_growth_(std::max(1, params.refine_cap_growth)),
+      wait_jumps_(params.refine_wait_jumps),
       table_(*instance.model),
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
@@ -34,7 +36,8 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       selector_({NeighborhoodKind::kRandomWalk, NeighborhoodKind::kGoal,
                  NeighborhoodKind::kIntersection, NeighborhoodKind::kRandom},
                 params.refine_reaction, params.refine_decay),
-      tabu_(instance.num_agents(), 0) {
+      tabu_(instance.num_agents(), 0),
+      capped_(instance.num_agents(), 0) {
   for (int i = 0; i < n_; ++i) distances_.push_back(tables_.get(i, instance.starts[i]));
 }
 
@@ -120,6 +123,39 @@ std::vector<int> Refiner::late_crossers(int seed) {
   return members;
 }
 
+// Plans `order` one by one against the table (committing each path found);
+// false when an agent finds no path within the cost left. `new_soc` is the
+// sum of the new costs.
+bool Refiner::replan(const std::vector<int>& order, long long old_soc, const Deadline& deadline,
+                     long long& new_soc) {
+  // The agents still to plan need at least their c*: each search gets the
+  // cost that is left for it, so hopeless neighbourhoods fail fast.
+  new_soc = 0;
+  long long rest = 0;
+  for (int a : order) rest += distances_[a];
+  for (int a : order) {
+    rest -= distances_[a];
+    const long long budget = std::min<long long>(old_soc - new_soc - rest, costs_[a] + slack_);
+    if (budget < distances_[a]) return false;
+    // The cap grows 4-fold each time a neighbourhood of this seed hit it, up
+    // to cap_growth_ times, and resets when one ends within it: some
+    // improvements need a long detour (two agents whose goals block each
+    // other's corridor), far beyond the usual cap.
+    const std::int64_t factor =
+        std::min<std::int64_t>(cap_growth_, std::int64_t{1} << (2 * std::min(capped_[seed_], 10)));
+    const AStarLimits limits{static_cast<int>(budget), max_expansions_ * factor, weight_,
+                             wait_jumps_};
+    AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
+                                     instance_.starts[a], deadline, limits);
+    expansions_ += r.expansions;
+    if (max_expansions_ > 0 && r.expansions >= limits.max_expansions) hit_cap_ = true;
+    if (r.status != AStarStatus::kFound) return false;
+    new_soc += path_cost(r.path);
+    commit(a, std::move(r.path));
+  }
+  return true;
+}
+
 bool Refiner::step(const Deadline& deadline) {
   const NeighborhoodKind kind = selector_.choose(rng_);
   const std::vector<int> agents = neighborhood(kind);
@@ -140,29 +176,19 @@ bool Refiner::step(const Deadline& deadline) {
   std::vector<int> order = agents;
   portable_shuffle(order, rng_);
   std::swap(*std::find(order.begin(), order.end(), seed_), order.front());
-  // The agents still to plan need at least their c*: each search gets the
-  // cost that is left for it, so hopeless neighbourhoods fail fast.
-  long long rest = 0;
-  for (int a : agents) rest += distances_[a];
-  bool complete = true;
-  for (int a : order) {
-    rest -= distances_[a];
-    const long long budget = std::min<long long>(old_soc - new_soc - rest, costs_[a] + slack_);
-    if (budget < distances_[a]) {
-      complete = false;
-      break;
+  hit_cap_ = false;
+  bool complete = replan(order, old_soc, deadline, new_soc);
+  // A goal neighbourhood can hinge on the order: an agent whose goal lies
+  // behind the seed's (a dead end, a corridor) must arrive first, or the
+  // seed's goal-hold shuts it out. So a failed one is tried once reversed.
+  if (!(complete && new_soc <= old_soc) && kind == NeighborhoodKind::kGoal && order.size() > 1) {
+    for (int a : agents) {
+      if (pool_.has_path(a)) table_.remove_path(a, pool_.take_path(a));
     }
-    AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
-                                     instance_.starts[a], deadline,
-                                     AStarLimits{static_cast<int>(budget), max_expansions_, weight_});
-    expansions_ += r.expansions;
-    if (r.status != AStarStatus::kFound) {
-      complete = false;
-      break;
-    }
-    new_soc += path_cost(r.path);
-    commit(a, std::move(r.path));
+    std::reverse(order.begin(), order.end());
+    complete = replan(order, old_soc, deadline, new_soc);
   }
+  capped_[seed_] = hit_cap_ ? capped_[seed_] + 1 : 0;
   const bool accept = complete && new_soc <= old_soc;
   for (std::size_t k = 0; k < agents.size(); ++k) {
     const int a = agents[k];

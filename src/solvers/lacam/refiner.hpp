@@ -54,6 +54,8 @@ class Refiner {
   std::vector<int> late_crossers(int seed);
   static constexpr int kMaxGoalNeighborhood = 8;
   void commit(int agent, Path path);
+  bool replan(const std::vector<int>& order, long long old_soc, const Deadline& deadline,
+              long long& new_soc);
 
   const Instance& instance_;
   DistanceTables& tables_;
@@ -62,6 +64,9 @@ class Refiner {
   const std::int64_t max_expansions_;
   const int slack_;
   const double weight_;
+  const bool wait_jumps_;
+  const std::int64_t cap_growth_;
+
   ReservationTable table_;
   PathPool pool_;
   CollisionGraph graph_;  // empty: refinement keeps plans collision-free
@@ -70,6 +75,8 @@ class Refiner {
   std::vector<int> distances_;  // c*_i
   std::vector<int> costs_;      // current cost of each agent
   std::vector<char> tabu_;      // agents already used as seeds since the last reset
+  std::vector<int> capped_;     // per agent: its neighbourhoods that hit the cap in a row
+  bool hit_cap_ = false;        // a search of the current iteration hit the cap
   int seed_ = -1;  // the delayed agent of the current neighbourhood
   long long soc_ = 0;
   bool optimal_ = false;
