@@ -123,6 +123,17 @@ TEST(LacamAnytime, WeightedSpaceTimeAStar) {
                                               instance.starts[a], Deadline(),
                                               AStarLimits{optimum - 1, 0, 3.0});
     EXPECT_NE(none.status, AStarStatus::kFound);
+    // With wait jumps (SIPP-like rests on the hold-time plateau) the path is
+    // as valid: every step free, the goal held from its hold time on.
+    const AStarResult j = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                           instance.starts[a], Deadline(),
+                                           AStarLimits{optimum + 10, 0, 3.0, true});
+    ASSERT_EQ(j.status, AStarStatus::kFound);
+    EXPECT_GE(static_cast<int>(j.path.size()) - 1, table.earliest_hold_time(a, instance.goals[a].cell));
+    EXPECT_EQ(j.path.back(), instance.goals[a]);
+    for (std::size_t t = 0; t + 1 < j.path.size(); ++t) {
+      EXPECT_TRUE(table.is_step_free(a, static_cast<int>(t), j.path[t], j.path[t + 1]));
+    }
     plain_expansions += plain.expansions;
     weighted_expansions += w.expansions;
     ++found;
@@ -130,6 +141,45 @@ TEST(LacamAnytime, WeightedSpaceTimeAStar) {
   }
   EXPECT_GT(found, instance.num_agents() / 2);
   EXPECT_LT(weighted_expansions, plain_expansions);
+}
+
+// Wait jumps: another agent crosses the goal late (it waits 40 steps at its
+// start first); the agent, at rest on a cell nobody uses, waits in one node
+// instead of one per step, and its path stays valid.
+TEST(LacamAnytime, WaitJumpOnTheHoldTimePlateau) {
+  const auto grid = testing::inline_map("........\n........\n........");
+  const Instance instance = make_instance(grid, ModelParams{},
+                                          {testing::at(*grid, 3, 0, 0), testing::at(*grid, 0, 1, 0)},
+                                          {testing::at(*grid, 4, 1, 0), testing::at(*grid, 7, 1, 0)});
+  DistanceTables tables(instance);
+  ReservationTable table(*instance.model);
+  const AStarResult other = space_time_astar(*instance.model, tables.agent(1), table, 1,
+                                             instance.starts[1], Deadline());
+  ASSERT_EQ(other.status, AStarStatus::kFound);
+  Path late(40, instance.starts[1]);
+  late.insert(late.end(), other.path.begin(), other.path.end());
+  table.reserve_path(1, late);
+  const int hold = table.earliest_hold_time(0, instance.goals[0].cell);
+  ASSERT_GT(hold, 40);
+  const AStarResult steps = space_time_astar(*instance.model, tables.agent(0), table, 0,
+                                             instance.starts[0], Deadline(),
+                                             AStarLimits{-1, 0, 3.0, false});
+  const AStarResult jumps = space_time_astar(*instance.model, tables.agent(0), table, 0,
+                                             instance.starts[0], Deadline(),
+                                             AStarLimits{-1, 0, 3.0, true});
+  ASSERT_EQ(steps.status, AStarStatus::kFound);
+  ASSERT_EQ(jumps.status, AStarStatus::kFound);
+  EXPECT_LT(jumps.expansions, steps.expansions);
+  EXPECT_GE(static_cast<int>(jumps.path.size()) - 1, hold);
+  EXPECT_EQ(jumps.path.back(), instance.goals[0]);
+  for (std::size_t t = 0; t + 1 < jumps.path.size(); ++t) {
+    bool legal = false;
+    instance.model->for_each_successor(jumps.path[t], [&](const AgentState& next) {
+      legal = legal || next == jumps.path[t + 1];
+    });
+    EXPECT_TRUE(legal) << "step " << t;
+    EXPECT_TRUE(table.is_step_free(0, static_cast<int>(t), jumps.path[t], jumps.path[t + 1]));
+  }
 }
 
 // Bounded by the clock, LaCAM* runs in only part of the rounds (star_share);
