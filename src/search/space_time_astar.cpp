@@ -113,7 +113,8 @@ void Search::push(const AgentState& s, int t, int parent, int h, bool plateau) {
     seen->g = t;
   }
   nodes_.push_back(Node{s, t, parent});
-  const std::int32_t order = plateau ? std::min(priority(t, h), priority(hold_time_, 0)) : priority(t, h);
+  const std::int32_t order =
+      plateau ? std::min(priority(t, h), priority(hold_time_, 0)) : priority(t, h);
   open_.push(OpenEntry{order, h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
   ++result_.generated;
 }

@@ -46,8 +46,8 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
   const bool by_time = params.anytime_iterations <= 0;
   double star_ms = 0, refine_ms = 0;
   while (!deadline.expired() && (by_time || rounds < params.anytime_iterations)) {
-    const bool star_turn =
-        !by_time || refine_done_or_absent(refiner) || star_ms <= params.star_share * (star_ms + refine_ms);
+    const bool star_turn = !by_time || refine_done_or_absent(refiner) ||
+                           star_ms <= params.star_share * (star_ms + refine_ms);
     if (!star_done && star_turn) {
       const double t0 = deadline.elapsed_ms();
       ++star_rounds;

@@ -207,4 +207,3 @@ bool Refiner::step(const Deadline& deadline) {
 }
 
 }  // namespace mawpf::lacam
-
