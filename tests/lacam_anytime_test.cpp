@@ -7,6 +7,9 @@
 #include <string>
 
 #include "mawpf/io/scenario.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/search/reservation_table.hpp"
+#include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/lacam.hpp"
 #include "mawpf/validate/validator.hpp"
 #include "solvers/lacam/lacam_star.hpp"
@@ -83,6 +86,116 @@ TEST(LacamAnytime, StarExhaustsSmallInstance) {
   expect_valid(instance, r);
   EXPECT_LT(stat(r, "anytime_rounds"), 1000000);
   EXPECT_LE(soc(instance, r), stat(r, "first_solution_soc"));
+}
+
+// The refinement's weighted A* (AStarLimits::weight): agents planned one by
+// one against the same table (prioritized planning), each weighted path is
+// free in the table, ends at the goal no earlier than its hold time, is no
+// shorter than the optimal one and respects max_cost; in all the weighted
+// searches expand fewer nodes.
+TEST(LacamAnytime, WeightedSpaceTimeAStar) {
+  const Instance instance = generated("random-32-32-20", 40, 3);
+  DistanceTables tables(instance);
+  ReservationTable table(*instance.model);
+  std::int64_t plain_expansions = 0, weighted_expansions = 0;
+  int found = 0;
+  for (int a = 0; a < instance.num_agents(); ++a) {
+    SCOPED_TRACE(a);
+    const AStarResult plain = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                               instance.starts[a], Deadline());
+    if (plain.status != AStarStatus::kFound) continue;
+    const int optimum = static_cast<int>(plain.path.size()) - 1;
+    const AStarLimits limits{optimum + 10, 0, 3.0};
+    const AStarResult w = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                           instance.starts[a], Deadline(), limits);
+    ASSERT_EQ(w.status, AStarStatus::kFound);
+    const int cost = static_cast<int>(w.path.size()) - 1;
+    EXPECT_GE(cost, optimum);
+    EXPECT_LE(cost, optimum + 10);
+    EXPECT_GE(cost, table.earliest_hold_time(a, instance.goals[a].cell));
+    EXPECT_EQ(w.path.front(), instance.starts[a]);
+    EXPECT_EQ(w.path.back(), instance.goals[a]);
+    for (std::size_t t = 0; t + 1 < w.path.size(); ++t) {
+      EXPECT_TRUE(table.is_step_free(a, static_cast<int>(t), w.path[t], w.path[t + 1]));
+    }
+    // Below the optimum there is no path, weighted or not.
+    const AStarResult none = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                              instance.starts[a], Deadline(),
+                                              AStarLimits{optimum - 1, 0, 3.0});
+    EXPECT_NE(none.status, AStarStatus::kFound);
+    // With wait jumps (SIPP-like rests on the hold-time plateau) the path is
+    // as valid: every step free, the goal held from its hold time on.
+    const AStarResult j = space_time_astar(*instance.model, tables.agent(a), table, a,
+                                           instance.starts[a], Deadline(),
+                                           AStarLimits{optimum + 10, 0, 3.0, true});
+    ASSERT_EQ(j.status, AStarStatus::kFound);
+    EXPECT_GE(static_cast<int>(j.path.size()) - 1, table.earliest_hold_time(a, instance.goals[a].cell));
+    EXPECT_EQ(j.path.back(), instance.goals[a]);
+    for (std::size_t t = 0; t + 1 < j.path.size(); ++t) {
+      EXPECT_TRUE(table.is_step_free(a, static_cast<int>(t), j.path[t], j.path[t + 1]));
+    }
+    plain_expansions += plain.expansions;
+    weighted_expansions += w.expansions;
+    ++found;
+    table.reserve_path(a, w.path);
+  }
+  EXPECT_GT(found, instance.num_agents() / 2);
+  EXPECT_LT(weighted_expansions, plain_expansions);
+}
+
+// Wait jumps: another agent crosses the goal late (it waits 40 steps at its
+// start first); with jumps the path is as valid (legal steps, all free, goal
+// held from its hold time) and no longer than without. (It is not cheaper
+// here: 7,092 against 6,978 expansions when written.)
+TEST(LacamAnytime, WaitJumpOnTheHoldTimePlateau) {
+  const auto grid = testing::inline_map("........\n........\n........");
+  const Instance instance = make_instance(grid, ModelParams{},
+                                          {testing::at(*grid, 3, 0, 0), testing::at(*grid, 0, 1, 0)},
+                                          {testing::at(*grid, 4, 1, 0), testing::at(*grid, 7, 1, 0)});
+  DistanceTables tables(instance);
+  ReservationTable table(*instance.model);
+  const AStarResult other = space_time_astar(*instance.model, tables.agent(1), table, 1,
+                                             instance.starts[1], Deadline());
+  ASSERT_EQ(other.status, AStarStatus::kFound);
+  Path late(40, instance.starts[1]);
+  late.insert(late.end(), other.path.begin(), other.path.end());
+  table.reserve_path(1, late);
+  const int hold = table.earliest_hold_time(0, instance.goals[0].cell);
+  ASSERT_GT(hold, 40);
+  const AStarResult steps = space_time_astar(*instance.model, tables.agent(0), table, 0,
+                                             instance.starts[0], Deadline(),
+                                             AStarLimits{-1, 0, 3.0, false});
+  const AStarResult jumps = space_time_astar(*instance.model, tables.agent(0), table, 0,
+                                             instance.starts[0], Deadline(),
+                                             AStarLimits{-1, 0, 3.0, true});
+  ASSERT_EQ(steps.status, AStarStatus::kFound);
+  ASSERT_EQ(jumps.status, AStarStatus::kFound);
+  EXPECT_LE(jumps.path.size(), steps.path.size());
+  EXPECT_GE(static_cast<int>(jumps.path.size()) - 1, hold);
+  EXPECT_EQ(jumps.path.back(), instance.goals[0]);
+  for (std::size_t t = 0; t + 1 < jumps.path.size(); ++t) {
+    bool legal = false;
+    instance.model->for_each_successor(jumps.path[t], [&](const AgentState& next) {
+      legal = legal || next == jumps.path[t + 1];
+    });
+    EXPECT_TRUE(legal) << "step " << t;
+    EXPECT_TRUE(table.is_step_free(0, static_cast<int>(t), jumps.path[t], jumps.path[t + 1]));
+  }
+}
+
+// Bounded by the clock, LaCAM* runs in only part of the rounds (star_share);
+// bounded by rounds, in every one.
+TEST(LacamAnytime, StarShareBoundsLacamStarByTime) {
+  const Instance instance = generated("random-32-32-20", 70, 2);
+  SolveOptions timed = anytime_options(9, AnytimeMode::kBoth, 0);
+  timed.deadline = Deadline(1500);
+  const Result r = lacam::solve(instance, timed);
+  expect_valid(instance, r);
+  EXPECT_GE(stat(r, "star_rounds"), 1);
+  EXPECT_LT(stat(r, "star_rounds"), stat(r, "anytime_rounds"));
+  const Result bounded = lacam::solve(instance, anytime_options(9, AnytimeMode::kBoth, 40));
+  expect_valid(instance, bounded);
+  EXPECT_EQ(stat(bounded, "star_rounds"), 40);
 }
 
 TEST(LacamAnytime, EdgeLossCountsAgentsNotResting) {
