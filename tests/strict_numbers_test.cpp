@@ -164,6 +164,12 @@ TEST_F(StrictCli, LifelongGenTasksAndExportFlagsAreStrict) {
   expect_refused(lifelong({"--steps", "5", "--horizon", "0x6"}), "--horizon");
   expect_refused(lifelong({"--steps", "5", "--stuck-window", "1e2"}), "--stuck-window");
   expect_refused(lifelong({"--steps", "5", "--max-input-mb", "0"}), "--max-input-mb");
+  const auto lacam = [&](const std::string& flag, const std::string& value) {
+    return std::vector<std::string>{"solve", "-m", map, "-i", scen, "-N", "2", "--anytime", flag, value, "-o", result};
+  };
+  expect_refused(lacam("--refine-weight", "nan"), "--refine-weight");
+  expect_refused(lacam("--anytime-star-share", "0x1p-1"), "--anytime-star-share");
+  expect_refused(lacam("--refine-cap-growth", "1e3"), "--refine-cap-growth");
   const CliRun ok = run_cli(lifelong({"--steps", "5", "--step-time", "1e3", "--no-unstick=false"}));
   ASSERT_EQ(ok.code, 0) << ok.err;
   EXPECT_EQ(load_result(result, load_map(map)).keys.at("unstick"), "1");  // =false means what it says

@@ -30,6 +30,22 @@ CLI::Validator strict_seed() {
       "UINT64");
 }
 
+CLI::Validator strict_double(double lo, double hi) {
+  char range[80];
+  std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
+  const std::string text_range = range;
+  return CLI::Validator(
+      [lo, hi, text_range](std::string& text) -> std::string {
+        const auto value = parse_double(text);
+        if (!value || *value < lo || *value > hi) return "must be a finite number in " + text_range + ", got " + quote(text);
+        char canonical[40];
+        std::snprintf(canonical, sizeof canonical, "%.17g", *value);
+        text = canonical;
+        return {};
+      },
+      "NUMBER in " + text_range);
+}
+
 CLI::Validator strict_positive(const std::string& unit) {
   std::string upper = unit;
   for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));

@@ -14,6 +14,8 @@ CLI::Validator strict_int(long long lo, long long hi);
 CLI::Validator strict_seed();
 // A finite number of seconds > 0 (-t): "inf", "1e309" and "nan" are refused.
 CLI::Validator strict_seconds();
+// A finite decimal number in [lo, hi] (weights, shares).
+CLI::Validator strict_double(double lo, double hi);
 // A finite number > 0 in `unit` (milliseconds, metres, ...), as strict_seconds.
 CLI::Validator strict_positive(const std::string& unit);
 

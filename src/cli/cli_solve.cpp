@@ -70,7 +70,7 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   bind(app.add_option("--anytime-star-share", f.params.lacam.star_share,
                       "lacam --anytime: share of the time for LaCAM* when bounded by time")
            ->capture_default_str()
-           ->check(CLI::Range(0.0, 1.0)),
+           ->transform(strict_double(0.0, 1.0)),
        {"lacam"});
   bind(app.add_option("--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
                       "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)")
@@ -79,12 +79,12 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   bind(app.add_option("--refine-cap-growth", f.params.lacam.refine_cap_growth,
                       "lacam --anytime: factor up to which stagnation raises the expansion cap (1: off)")
            ->capture_default_str()
-           ->check(CLI::Range(1, 1 << 20)),
+           ->transform(strict_int(1, 1 << 20)),
        {"lacam"});
   bind(app.add_option("--refine-weight", f.params.lacam.refine_weight,
                       "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
            ->capture_default_str()
-           ->check(CLI::Range(1.0, 100.0)),
+           ->transform(strict_double(1.0, 100.0)),
        {"lacam"});
   bind(app.add_option("--refine-max-expansions", f.params.lacam.refine_max_expansions,
                       "lacam --anytime: expansions of one replanning search (0: no cap)")
