@@ -20,7 +20,7 @@ import tomllib
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 KEYS = ["steps", "tasks_finished", "throughput", "agents_never_finished", "mean_step_ms", "max_step_ms", "mean_step_cpu_ms", "max_step_cpu_ms", "stop_steps", "tables_reused",
         "stuck_events", "fallback_steps", "overrun_steps", "unreachable_tasks", "tables_requested",
-        "tables_ready", "tables_built_ahead", "tables_evicted", "tables_peak_mb", "comp_time", "solved"]
+        "tables_ready", "tables_waited", "tables_built_ahead", "exact_radius", "tables_evicted", "tables_peak_mb", "comp_time", "solved"]
 
 
 def expand(suite, only):
@@ -69,8 +69,14 @@ def one_run(r, args, work):
     model = ["--vmax", str(r["vmax"]), "--trot", str(r["trot"]), "--follower", r["follower"]]
     cmd = [args.mawpf, "lifelong", "-m", mp, "-i", scen, "-N", str(r["agents"]), "--tasks", tasks, "--steps",
            str(r["steps"]), "--step-time", str(r["step_time_ms"]), "--seed", str(r["seed"]), "-o", out] + model
+    load_before = os.getloadavg()[0]
     proc = sh(["/usr/bin/time", "-v"] + cmd + r["options"])
-    row = dict(r, id=run_id(r), exit=proc.returncode)
+    # the machine's load next to every timing (shared 2-core machine)
+    row = dict(r, id=run_id(r), exit=proc.returncode, load1_before=load_before, load1_after=os.getloadavg()[0])
+    wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", proc.stderr)
+    if wall:
+        h, m, sec = wall.groups()
+        row["run_wall_s"] = int(h or 0) * 3600 + int(m) * 60 + float(sec)
     rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr)
     row["peak_rss_mb"] = int(rss.group(1)) // 1024 if rss else None
     if proc.returncode not in (0, 1):
@@ -120,28 +126,30 @@ def cmd_report(args):
     rows = list({r["id"]: r for r in rows}.values())
     groups = {}
     for r in rows:
-        key = (r["map"], r["vmax"], r["trot"], r["follower"], r["agents"], " ".join(r["options"]) or "-")
+        key = (r["map"], r["vmax"], r["trot"], r["follower"], r["agents"], r["steps"], " ".join(r["options"]) or "-")
         groups.setdefault(key, []).append(r)
-    print("| map | Vmax | Trot | follower | agents | options | runs | valid | throughput (mean; min-max) | "
+    print("| map | Vmax | Trot | follower | agents | steps | options | runs | valid | throughput (mean; min-max) | "
           "tasks finished (mean) | never finished (mean) | step CPU ms mean | step CPU ms max | "
-          "step wall ms mean | step wall ms max | stuck events (mean) | fallback+stop steps | peak RSS MB |")
-    print("|" + "---|" * 18)
+          "step wall ms mean | step wall ms max | stuck events (mean) | fallback+stop steps | peak RSS MB | load |")
+    print("|" + "---|" * 20)
     for key in sorted(groups):
         g = groups[key]
         # a run that stopped early (solved=0) has no plan to count: reported, not averaged
         ok = [r for r in g if r.get("solved") == 1]
         head = f"| {' | '.join(map(str, key))} | {len(g)} | {sum(bool(r.get('valid')) and r.get('solved') == 1 for r in g)} |"
         if not ok:
-            print(head + f" {g[0].get('error', 'stopped early (solved=0)')} |" + " |" * 10)
+            print(head + f" {g[0].get('error', 'stopped early (solved=0)')} |" + " |" * 11)
             continue
         tp = [r["throughput"] for r in ok]
         mean = lambda k: sum(r[k] for r in ok) / len(ok)  # noqa: E731
+        loads = [x for r in ok for x in (r.get("load1_before"), r.get("load1_after")) if x is not None]
+        load = f"{min(loads):.1f}-{max(loads):.1f}" if loads else "?"
         print(head + f" {sum(tp) / len(tp):.3f}; {min(tp):.3f}-{max(tp):.3f} | {mean('tasks_finished'):.0f} | "
               f"{mean('agents_never_finished'):.1f} | {mean('mean_step_cpu_ms'):.1f} | "
-              f"{max(r['max_step_cpu_ms'] for r in ok):.0f} | {mean('mean_step_ms'):.0f} | "
+              f"{max(r['max_step_cpu_ms'] for r in ok):.0f} | {mean('mean_step_ms'):.1f} | "
               f"{max(r['max_step_ms'] for r in ok):.0f} | {mean('stuck_events'):.1f} | "
               f"{sum(r['fallback_steps'] + r.get('stop_steps', 0) for r in ok)} | "
-              f"{max(r['peak_rss_mb'] or 0 for r in ok)} |")
+              f"{max(r['peak_rss_mb'] or 0 for r in ok)} | {load} |")
     if args.plot:
         plot(groups, args.plot)
 
@@ -150,22 +158,29 @@ def plot(groups, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     for m in sorted({k[0] for k in groups}):
         pts = sorted((k[4], [r["throughput"] for r in g if r.get("solved") == 1]) for k, g in groups.items()
-                     if k[0] == m and k[1:4] == (2, 2, "forbid") and k[5] == "-")
+                     if k[0] == m and k[1:4] == (2, 2, "forbid") and k[6] == "-")
         pts = [(n, tp) for n, tp in pts if tp]
         if not pts:
             continue
-        ax.errorbar([n for n, _ in pts], [sum(tp) / len(tp) for _, tp in pts],
-                    yerr=[[sum(tp) / len(tp) - min(tp) for _, tp in pts], [max(tp) - sum(tp) / len(tp) for _, tp in pts]],
+        xs = [n for n, _ in pts]
+        ys = [sum(tp) / len(tp) for _, tp in pts]
+        ax.errorbar(xs, ys, yerr=[[y - min(tp) for y, (_, tp) in zip(ys, pts)],
+                                  [max(tp) - y for y, (_, tp) in zip(ys, pts)]],
                     marker="o", capsize=3, label=m)
-    ax.set_xscale("log")
-    ax.set_xlabel("agents")
+        # per agent: flat while agents do not hinder each other, falling where congestion bends the curve
+        ax2.plot(xs, [y / n for y, n in zip(ys, xs)], marker="o", label=m)
+    for a in (ax, ax2):
+        a.set_xscale("log")
+        a.set_xlabel("agents")
+        a.grid(True, alpha=0.3)
+        a.legend()
+    ax2.set_yscale("log")
     ax.set_ylabel("throughput (tasks per step)")
-    ax.set_title("Lifelong MAWPF, PIBT L=6, Vmax=2 Trot=2 forbid, 1000 steps")
-    ax.grid(True, alpha=0.3)
-    ax.legend()
+    ax2.set_ylabel("throughput per agent")
+    fig.suptitle("Lifelong MAWPF, PIBT L=6, Vmax=2 Trot=2 forbid (mean over seeds, bars min-max)")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
 

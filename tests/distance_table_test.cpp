@@ -76,6 +76,44 @@ TEST(DistanceTable, LazyBackwardSearchMatchesForwardSearchOnASharedMap) {
   }
 }
 
+// A goal-cell table with an exact radius R: exact up to R, an estimate above
+// R beyond it, unreachable where the full table says so, and its reset keeps
+// the radius semantics for the next cell.
+TEST(DistanceTable, CappedGoalCellTableIsExactUpToItsRadius) {
+  auto grid = testing::shared_map("room-32-32-4");
+  MotionModel m(*grid, ModelParams{});
+  const int radius = 10;
+  int goal_cell = 0, far_cell = grid->num_cells() / 2;
+  while (!grid->passable(goal_cell)) ++goal_cell;
+  while (!grid->passable(far_cell)) ++far_cell;
+  for (int cell : {goal_cell, far_cell}) {
+    DistanceTable exact(m, DistanceTable::AtRestIn{cell});
+    DistanceTable capped(m, DistanceTable::AtRestIn{goal_cell, radius});
+    capped.complete();  // labels around the old goal that reset must clear
+    capped.reset(DistanceTable::AtRestIn{cell, radius});
+    exact.complete();
+    capped.complete();
+    EXPECT_TRUE(capped.is_capped());
+    EXPECT_FALSE(exact.is_capped());
+    int near = 0, far = 0;
+    for (std::uint32_t i = 0; i < m.num_states(); ++i) {
+      const int d = exact.get_index(i), e = capped.get_index(i);
+      if (d <= radius) {
+        EXPECT_EQ(e, d) << "state " << i;
+        ++near;
+      } else if (d == DistanceTable::kUnreachable) {
+        EXPECT_EQ(e, DistanceTable::kUnreachable) << "state " << i;
+      } else {
+        EXPECT_GT(e, radius) << "state " << i;
+        EXPECT_LT(e, DistanceTable::kUnreachable) << "state " << i;
+        ++far;
+      }
+    }
+    EXPECT_GT(near, 0);
+    EXPECT_GT(far, near);  // the radius cut most of the search
+  }
+}
+
 TEST(DistanceTable, TablesPerAgentGiveTheLowerBound) {
   auto grid = inline_map(".....\n.....");
   Instance instance = make_instance(grid, ModelParams{}, {at(*grid, 0, 0, 0, 0), at(*grid, 4, 1, 4, 0)},

@@ -116,6 +116,7 @@ Keys lifelong_keys(const LifelongFlags& f, const lifelong::LifelongResult& r) {
           {"max_step_cpu_ms", format_number(cpu_max)},
           {"step_time", format_number(f.params.step_time_ms)},
           {"horizon", n(f.params.pibt.horizon)},
+          {"exact_radius", n(f.params.exact_radius)},
           {"stuck_window", n(f.params.stuck_window)},
           {"stuck_events", n(r.stuck_events)},
           {"unstick", n(f.params.unstick ? 1 : 0)},
@@ -128,6 +129,7 @@ Keys lifelong_keys(const LifelongFlags& f, const lifelong::LifelongResult& r) {
           {"tables_built_ahead", n(r.tables_built_ahead)},
           {"tables_evicted", n(r.tables_evicted)},
           {"tables_reused", n(r.tables_reused)},
+          {"tables_waited", n(r.tables_waited)},
           {"tables_peak_mb", n(static_cast<long long>(r.tables_peak_bytes >> 20))},
           {"seed", n(static_cast<long long>(f.seed))},
           {"scen_file", f.scen},
@@ -223,6 +225,10 @@ Action add_lifelong(CLI::App& app) {
   app.add_option("--table-cache-mb", p.table_cache_mb, "memory for idle goal tables (LRU)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1 << 20));
+  app.add_option("--exact-radius", p.exact_radius,
+                 "goal tables exact up to this distance, estimated from cell distances beyond (0: exact)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 0xFFFE));
   app.add_option("--max-fallback", p.max_fallback, "steps in a row taken from the last plan when over budget")
       ->capture_default_str()
       ->check(CLI::Range(0, 31));

@@ -29,8 +29,15 @@ class DistanceTable {
   DistanceTable(const MotionModel& model, const AgentState& goal);
   // Distances to a goal *cell* (lifelong tasks, SPEC 8): every state of the
   // cell at rest, any heading, is a goal (a multi-source backward search).
+  // With `exact_radius` R > 0 the search stops after the states at distance
+  // R: those distances are exact, every farther state gets an estimate above
+  // R that grows with its 4-connected cell distance to the goal (estimate()),
+  // for about 8% of the state search at R = 32 on warehouse-20-40-10-2-2
+  // (docs/decisions.md, Lifelong). The estimate is in its own unit (a third
+  // of a cell): it only orders the candidates of an agent far from its goal.
   struct AtRestIn {
     int cell;
+    int exact_radius = 0;  // 0: exact everywhere
   };
   DistanceTable(const MotionModel& model, AtRestIn goal);
   // Restarts the table for a new goal cell, reusing its memory (no new pages).
@@ -46,12 +53,18 @@ class DistanceTable {
   static constexpr int kDeadlineStride = 4096;
   // Runs the backward search to the end.
   void complete();
+  // No state left to expand: searched to the end, or to the exact radius.
   bool is_complete() const { return frontier_.empty(); }
+  // True when some distances are estimates (exact_radius reached).
+  bool is_capped() const { return capped_; }
   std::size_t bytes() const;
   const AgentState& goal() const { return goal_; }
 
  private:
+  void start(AtRestIn goal);  // seeds the search; labels must be zero
   void expand_one();
+  void cap();
+  std::uint16_t estimate(std::uint32_t index) const;
 
   const MotionModel* model_;
   AgentState goal_;
@@ -69,6 +82,12 @@ class DistanceTable {
   // the BFS frontier, not of the table (a vector with a head index measured
   // no faster under callgrind).
   std::deque<std::uint32_t> frontier_;
+  // Exact radius (0: none), and for the estimate beyond it: cell distances
+  // to the goal cell per passable index, and the least of them at distance R.
+  int radius_ = 0;
+  bool capped_ = false;
+  int far_offset_ = 0;
+  std::vector<std::uint16_t> cell_dist_;
 };
 
 // c*_i of every agent, computed one table at a time per thread and dropped

@@ -18,6 +18,7 @@ struct LifelongParams {
   double step_time_ms = 1000;   // planning budget of one step (wall clock)
   int prefetch = 64;            // upcoming tasks whose tables a worker thread builds ahead (0: no worker)
   int table_cache_mb = 512;     // idle goal tables kept (LRU); tables in use are extra
+  int exact_radius = 32;        // goal tables exact up to this distance, estimated beyond (0: exact everywhere)
   int stuck_window = 100;       // W: steps without a new best distance that make an agent stuck
   bool unstick = true;          // priority boost for stuck agents (docs/decisions.md)
   int max_fallback = 1;         // steps in a row taken from the last plan when a step runs out of budget
@@ -46,7 +47,8 @@ struct LifelongResult {
   long long stop_steps = 0;       // ... no fallback left: every agent braked (checked collision-free)
   long long overrun_steps = 0;    // ... braking not free either: re-planned without a budget
   long long unreachable_tasks = 0;  // tasks outside the agent's component (agent parks)
-  long long tables_requested = 0, tables_ready = 0, tables_built_ahead = 0, tables_evicted = 0, tables_reused = 0;
+  long long tables_requested = 0, tables_ready = 0, tables_built_ahead = 0, tables_evicted = 0, tables_reused = 0,
+            tables_waited = 0;
   std::size_t tables_peak_bytes = 0;
 };
 

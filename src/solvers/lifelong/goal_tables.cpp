@@ -1,5 +1,7 @@
 #include "solvers/lifelong/goal_tables.hpp"
 
+#include <algorithm>
+
 namespace mawpf::lifelong {
 
 namespace {
@@ -7,8 +9,8 @@ namespace {
 constexpr std::size_t kMaxSpares = 64;
 }  // namespace
 
-GoalTables::GoalTables(const MotionModel& model, std::size_t idle_budget_bytes, bool worker)
-    : model_(&model), idle_budget_(idle_budget_bytes) {
+GoalTables::GoalTables(const MotionModel& model, std::size_t idle_budget_bytes, bool worker, int exact_radius)
+    : model_(&model), idle_budget_(idle_budget_bytes), radius_(exact_radius) {
   if (worker) worker_ = std::jthread([this](std::stop_token stop) { work(stop); });
 }
 
@@ -23,17 +25,36 @@ GoalTables::~GoalTables() {
 void GoalTables::work(std::stop_token stop) {
   while (true) {
     int cell = -1;
+    std::shared_ptr<DistanceTable> table;
     {
       std::unique_lock lock(mutex_);
       if (!wake_.wait(lock, stop, [&] { return !pending_.empty(); })) return;
       cell = pending_.front();
       pending_.pop_front();
+      in_progress_ = cell;
+      table = take_spare_locked();
+      if (table) ++worker_reused_;
     }
-    auto table = std::make_shared<DistanceTable>(*model_, DistanceTable::AtRestIn{cell});
+    if (table) {
+      table->reset(goal(cell));
+    } else {
+      table = std::make_shared<DistanceTable>(*model_, goal(cell));
+    }
     table->complete();
-    std::lock_guard lock(mutex_);
-    built_.emplace_back(cell, std::move(table));
+    {
+      std::lock_guard lock(mutex_);
+      built_.emplace_back(cell, std::move(table));
+      in_progress_ = -1;
+    }
+    done_.notify_all();
   }
+}
+
+std::shared_ptr<DistanceTable> GoalTables::take_spare_locked() {
+  if (spare_.empty()) return nullptr;
+  auto table = std::move(spare_.back());
+  spare_.pop_back();
+  return table;
 }
 
 void GoalTables::collect_built() {
@@ -42,6 +63,8 @@ void GoalTables::collect_built() {
     std::lock_guard lock(mutex_);
     built.swap(built_);
     for (const auto& [cell, table] : built) building_.erase(cell);
+    stats_.reused += worker_reused_;
+    worker_reused_ = 0;
   }
   for (auto& [cell, table] : built) {
     ++stats_.built_ahead;
@@ -58,23 +81,43 @@ void GoalTables::insert(int cell, std::shared_ptr<DistanceTable> table, bool fro
 std::shared_ptr<DistanceTable> GoalTables::get(int cell) {
   collect_built();
   ++stats_.requests;
-  if (auto it = entries_.find(cell); it != entries_.end()) {
+  auto it = entries_.find(cell);
+  if (it == entries_.end() && worker_.joinable()) {
+    // Not built yet: take it off the worker's queue, or wait for the build
+    // the worker is in the middle of, so that no cell is built twice.
+    std::unique_lock lock(mutex_);
+    if (in_progress_ == cell) {
+      ++stats_.waited;
+      done_.wait(lock, [&] { return in_progress_ != cell; });
+    } else if (building_.erase(cell)) {
+      pending_.erase(std::find(pending_.begin(), pending_.end(), cell));
+    }
+    lock.unlock();
+    collect_built();
+    it = entries_.find(cell);
+  }
+  if (it != entries_.end()) {
     Entry& e = it->second;
     ++(e.from_worker ? stats_.ready : stats_.cached);
     e.from_worker = false;  // counted once as built ahead
     lru_.splice(lru_.begin(), lru_, e.lru);
     return e.table;
   }
-  std::shared_ptr<DistanceTable> table;
-  if (!spare_.empty()) {
-    table = std::move(spare_.back());
-    spare_.pop_back();
-    table->reset(DistanceTable::AtRestIn{cell});
-    ++stats_.reused;
-  } else {
-    table = std::make_shared<DistanceTable>(*model_, DistanceTable::AtRestIn{cell});
-  }
+  auto table = make_table(cell);
   insert(cell, table, false);
+  return table;
+}
+
+// A lazily expanded table to `cell`, in an evicted table's memory if any.
+std::shared_ptr<DistanceTable> GoalTables::make_table(int cell) {
+  std::shared_ptr<DistanceTable> table;
+  {
+    std::lock_guard lock(mutex_);
+    table = take_spare_locked();
+  }
+  if (!table) return std::make_shared<DistanceTable>(*model_, goal(cell));
+  table->reset(goal(cell));
+  ++stats_.reused;
   return table;
 }
 
@@ -107,7 +150,10 @@ void GoalTables::trim() {
     const auto found = entries_.find(*it);
     if (found->second.table.use_count() != 1) continue;
     idle -= found->second.table->bytes();
-    if (spare_.size() < kMaxSpares) spare_.push_back(std::move(found->second.table));
+    {
+      std::lock_guard lock(mutex_);
+      if (spare_.size() < kMaxSpares) spare_.push_back(std::move(found->second.table));
+    }
     entries_.erase(found);
     it = lru_.erase(it);
     ++stats_.evicted;

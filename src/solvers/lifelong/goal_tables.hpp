@@ -5,10 +5,13 @@
 // be built ahead on a worker thread, so that a new task rarely costs its
 // backward search inside a planning step.
 //
-// Threads: every method is called by the planning thread. The worker only
-// builds fresh tables from the (read-only) motion model and hands each one
-// over, complete, through a mutex-guarded list; it never touches a table
-// the planner can see.
+// Threads: every method is called by the planning thread. The worker builds
+// tables from the (read-only) motion model, in memory it takes from the pool
+// of evicted tables (or fresh), and hands each one over, complete, through a
+// mutex-guarded list; it never touches a table the planner can see. A cell
+// is built once: the planner takes a cell the worker has not started off its
+// queue, and waits for a cell the worker is building (the rest of that
+// build costs less than a new one).
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -31,7 +34,8 @@ struct GoalTableStats {
   long long cached = 0;      // ... answered with a table the planner had used before
   long long built_ahead = 0; // tables the worker finished
   long long evicted = 0;     // idle tables dropped by the LRU bound
-  long long reused = 0;      // new tables made in the memory of evicted ones
+  long long reused = 0;      // new tables made in the memory of evicted ones (either thread)
+  long long waited = 0;      // get() calls that waited for the worker's build of the cell
   std::size_t peak_bytes = 0;
 };
 
@@ -41,7 +45,8 @@ class GoalTables {
   // heading to the cell) are kept while their total stays within
   // `idle_budget_bytes`; tables in use are never dropped. `worker` starts the
   // build-ahead thread.
-  GoalTables(const MotionModel& model, std::size_t idle_budget_bytes, bool worker);
+  // `exact_radius`: see DistanceTable::AtRestIn.
+  GoalTables(const MotionModel& model, std::size_t idle_budget_bytes, bool worker, int exact_radius);
   ~GoalTables();
   GoalTables(const GoalTables&) = delete;
   GoalTables& operator=(const GoalTables&) = delete;
@@ -62,23 +67,32 @@ class GoalTables {
     bool from_worker = false;
   };
   void collect_built();
+  // Called with mutex_ held: an evicted table's memory, or null.
+  std::shared_ptr<DistanceTable> take_spare_locked();
+  std::shared_ptr<DistanceTable> make_table(int cell);
   void insert(int cell, std::shared_ptr<DistanceTable> table, bool from_worker);
   void work(std::stop_token stop);
 
+  DistanceTable::AtRestIn goal(int cell) const { return {cell, radius_}; }
+
   const MotionModel* model_;
   std::size_t idle_budget_;
+  int radius_;
   GoalTableStats stats_;
   std::unordered_map<int, Entry> entries_;
   std::list<int> lru_;
-  // Evicted tables kept for reuse by the next new cell: refilling warm memory
-  // costs a fraction of fresh pages (page faults dominated on the benchmark VM).
-  std::vector<std::shared_ptr<DistanceTable>> spare_;
-
   // Shared with the worker (guarded by mutex_).
   std::mutex mutex_;
   std::condition_variable_any wake_;
+  std::condition_variable done_;  // the worker finished a table
   std::deque<int> pending_;
   std::unordered_set<int> building_;  // pending or in progress
+  int in_progress_ = -1;              // the cell the worker builds now
+  long long worker_reused_ = 0;
+  // Evicted tables kept for reuse by the next new cell (either thread):
+  // refilling warm memory costs a fraction of fresh pages (page faults
+  // dominated on the benchmark VM).
+  std::vector<std::shared_ptr<DistanceTable>> spare_;
   std::vector<std::pair<int, std::shared_ptr<DistanceTable>>> built_;
   std::jthread worker_;  // last member: joined before the state above is destroyed
 };

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "mawpf/util/deadline.hpp"
+#include "mawpf/util/shuffle.hpp"
 #include "solvers/lifelong/goal_tables.hpp"
 #include "solvers/lifelong/task_assignment.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
@@ -47,7 +48,7 @@ class Planner {
         n_(instance_.num_agents()),
         dist_(instance_),
         tables_(*instance_.model, static_cast<std::size_t>(std::max(params.table_cache_mb, 0)) << 20,
-                params.prefetch > 0),
+                params.prefetch > 0, params.exact_radius),
         assign_(n_, tasks),
         generator_(instance_, dist_, params.pibt, seed),
         rng_(seed ^ 0x5bd1e995ULL),
@@ -169,7 +170,7 @@ bool Planner::plan_step(const Config& from, const Deadline& deadline, Config& ne
   ++result_.overrun_steps;
   std::vector<int> shuffled = agents;
   for (int attempt = 0; attempt <= kShuffledRetries; ++attempt) {
-    if (attempt > 0) std::shuffle(shuffled.begin(), shuffled.end(), rng_);
+    if (attempt > 0) portable_shuffle(shuffled, rng_);
     if (!generator_.generate(from, shuffled, {}, out_, Deadline())) continue;
     next = out_[0];
     keep_as_fallback();
@@ -224,6 +225,7 @@ LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step)
   result_.tables_built_ahead = s.built_ahead;
   result_.tables_evicted = s.evicted;
   result_.tables_reused = s.reused;
+  result_.tables_waited = s.waited;
   result_.tables_peak_bytes = s.peak_bytes;
   return std::move(result_);
 }

@@ -79,11 +79,17 @@ const CandidateSet& HorizonPaths::get(const AgentState& start) {
   return *slot;
 }
 
+// Oldest entries first, only down to the budget: dropping the whole cache at
+// once made every ~80th step of a lifelong run (1,000 agents on the
+// warehouse) cost 3-6 times a normal one (the frees, then every agent's
+// candidates enumerated anew); this way each step evicts about what it added.
 void HorizonPaths::trim() {
-  if (cache_bytes_ <= max_cache_bytes_) return;
-  for (const std::uint32_t key : cached_) cache_[key].reset();
-  cached_.clear();
-  cache_bytes_ = 0;
+  while (cache_bytes_ > max_cache_bytes_ && !cached_.empty()) {
+    std::unique_ptr<CandidateSet>& slot = cache_[cached_.front()];
+    cached_.pop_front();
+    cache_bytes_ -= slot->bytes();
+    slot.reset();
+  }
 }
 
 void HorizonPaths::stop_path(const AgentState& s, std::span<AgentState> out) const {

@@ -14,6 +14,7 @@
 // layered dynamic program per first state instead of enumerating every
 // sequence; without pruning every sequence is enumerated by DFS.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <span>
 #include <vector>
@@ -58,8 +59,8 @@ struct CandidateSet {
 
 class HorizonPaths {
  public:
-  // `model` is not owned and must outlive this object. The cache is dropped
-  // as a whole by trim() once it holds more than `max_cache_bytes`.
+  // `model` is not owned and must outlive this object. trim() drops the
+  // oldest entries of the cache while it holds more than `max_cache_bytes`.
   // With a `deadline` the construction (a pass over every state: seconds on
   // a 1000 x 1000 map) stops once it has passed, and ready() is then false.
   HorizonPaths(const MotionModel& model, int horizon, bool prune,
@@ -70,7 +71,8 @@ class HorizonPaths {
   int horizon() const { return horizon_; }
   // The candidates of `start` (cached). The reference stays valid until trim().
   const CandidateSet& get(const AgentState& start);
-  // Drops the cache when it exceeds its budget; call between generator calls.
+  // Drops the oldest entries while the cache exceeds its budget (FIFO); call
+  // between generator calls.
   void trim();
   std::size_t cache_size() const { return cached_.size(); }
   std::size_t cache_bytes() const { return cache_bytes_; }
@@ -96,7 +98,7 @@ class HorizonPaths {
   std::size_t max_cache_bytes_;
   std::size_t cache_bytes_ = 0;
   std::vector<std::unique_ptr<CandidateSet>> cache_;  // per state index (dense)
-  std::vector<std::uint32_t> cached_;                  // state indices present in cache_
+  std::deque<std::uint32_t> cached_;                   // state indices present in cache_, oldest first
   CandidateSet empty_;                                 // for states outside the model
   std::vector<std::uint8_t> dead_;          // per state index: no free stop path
   std::vector<AgentState> state_of_;       // state index -> state
