@@ -18,7 +18,7 @@ struct LifelongParams {
   double step_time_ms = 1000;   // planning budget of one step (wall clock)
   int prefetch = 64;            // upcoming tasks whose tables a worker thread builds ahead (0: no worker)
   int table_cache_mb = 512;     // idle goal tables kept (LRU); tables in use are extra
-  int exact_radius = 32;        // goal tables exact up to this distance, estimated beyond (0: exact everywhere)
+  int exact_radius = 64;        // goal tables exact up to this distance, estimated beyond (0: exact everywhere)
   int stuck_window = 100;       // W: steps without a new best distance that make an agent stuck
   bool unstick = true;          // priority boost for stuck agents (docs/decisions.md)
   int max_fallback = 1;         // steps in a row taken from the last plan when a step runs out of budget
