@@ -116,7 +116,7 @@ Keys lifelong_keys(const LifelongFlags& f, const lifelong::LifelongResult& r) {
           {"max_step_cpu_ms", format_number(cpu_max)},
           {"step_time", format_number(f.params.step_time_ms)},
           {"horizon", n(f.params.pibt.horizon)},
-          {"exact_radius", n(f.params.exact_radius)},
+          {"exact_radius", n(r.exact_radius)},
           {"stuck_window", n(f.params.stuck_window)},
           {"stuck_events", n(r.stuck_events)},
           {"unstick", n(f.params.unstick ? 1 : 0)},
@@ -226,9 +226,10 @@ Action add_lifelong(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1 << 20));
   app.add_option("--exact-radius", p.exact_radius,
-                 "goal tables exact up to this distance, estimated from cell distances beyond (0: exact)")
+                 "goal tables exact up to this distance, estimated from cell distances beyond (0: exact; "
+                 "-1: 64 on state graphs of more than 2^18 states, else exact)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 0xFFFE));
+      ->check(CLI::Range(-1, 0xFFFE));
   app.add_option("--max-fallback", p.max_fallback, "steps in a row taken from the last plan when over budget")
       ->capture_default_str()
       ->check(CLI::Range(0, 31));

@@ -4,6 +4,7 @@
 // rolling-horizon multi-step PIBT: each step it plans L steps from the current
 // configuration and commits the first, then hands out the tasks that were
 // finished.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -13,12 +14,18 @@
 
 namespace mawpf::lifelong {
 
+inline constexpr int kAutoRadius = 64;
+inline constexpr std::size_t kAutoRadiusStates = std::size_t{1} << 18;
+
 struct LifelongParams {
   int steps = 1000;             // T
   double step_time_ms = 1000;   // planning budget of one step (wall clock)
   int prefetch = 64;            // upcoming tasks whose tables a worker thread builds ahead (0: no worker)
   int table_cache_mb = 512;     // idle goal tables kept (LRU); tables in use are extra
-  int exact_radius = 64;        // goal tables exact up to this distance, estimated beyond (0: exact everywhere)
+  // Goal tables exact up to this distance, estimated beyond (0: exact
+  // everywhere); -1: kAutoRadius on state graphs of more than
+  // kAutoRadiusStates states, else exact (docs/decisions.md).
+  int exact_radius = -1;
   int stuck_window = 100;       // W: steps without a new best distance that make an agent stuck
   bool unstick = true;          // priority boost for stuck agents (docs/decisions.md)
   int max_fallback = 1;         // steps in a row taken from the last plan when a step runs out of budget
@@ -50,6 +57,7 @@ struct LifelongResult {
   long long tables_requested = 0, tables_ready = 0, tables_built_ahead = 0, tables_evicted = 0, tables_reused = 0,
             tables_waited = 0;
   std::size_t tables_peak_bytes = 0;
+  int exact_radius = 0;  // the radius used (LifelongParams::exact_radius resolved)
 };
 
 // Runs T steps from instance.starts (instance.goals are ignored). `tasks` are

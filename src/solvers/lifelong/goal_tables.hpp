@@ -59,6 +59,7 @@ class GoalTables {
   // Drops least recently used idle tables beyond the budget.
   void trim();
   const GoalTableStats& stats() const { return stats_; }
+  int exact_radius() const { return radius_; }
 
  private:
   struct Entry {

@@ -33,6 +33,15 @@ constexpr int kShuffledRetries = 8;
 
 double tie_breaker(int d) { return static_cast<double>(std::min(d, 0xFFFE)) / 65536.0; }
 
+// -1 (auto): capped tables only where a full one is expensive. On
+// random-64-64-20 (about 52,000 states, a full table in about 0.5 ms) the estimate
+// beyond the radius lost a third of the throughput (stuck agents), on
+// warehouse-20-40-10-2-2 (620,096 states) 2% at 45% less CPU per step.
+int resolve_radius(int requested, const MotionModel& model) {
+  if (requested >= 0) return requested;
+  return model.num_states() > kAutoRadiusStates ? kAutoRadius : 0;
+}
+
 Instance planning_instance(const Instance& instance) {
   // The generator and its tables look at starts and the model only; the
   // scenario's goals play no part in a lifelong run.
@@ -48,7 +57,7 @@ class Planner {
         n_(instance_.num_agents()),
         dist_(instance_),
         tables_(*instance_.model, static_cast<std::size_t>(std::max(params.table_cache_mb, 0)) << 20,
-                params.prefetch > 0, params.exact_radius),
+                params.prefetch > 0, resolve_radius(params.exact_radius, *instance_.model)),
         assign_(n_, tasks),
         generator_(instance_, dist_, params.pibt, seed),
         rng_(seed ^ 0x5bd1e995ULL),
@@ -230,6 +239,7 @@ LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step)
   result_.tables_evicted = s.evicted;
   result_.tables_reused = s.reused;
   result_.tables_waited = s.waited;
+  result_.exact_radius = tables_.exact_radius();
   result_.tables_peak_bytes = s.peak_bytes;
   return std::move(result_);
 }
