@@ -85,12 +85,15 @@ std::shared_ptr<DistanceTable> GoalTables::get(int cell) {
   if (it == entries_.end() && worker_.joinable()) {
     // Not built yet: take it off the worker's queue, or wait for the build
     // the worker is in the middle of, so that no cell is built twice.
+    // A cell in building_ may also be neither queued nor in progress: built,
+    // waiting in built_ for collect_built() below.
     std::unique_lock lock(mutex_);
     if (in_progress_ == cell) {
       ++stats_.waited;
       done_.wait(lock, [&] { return in_progress_ != cell; });
-    } else if (building_.erase(cell)) {
-      pending_.erase(std::find(pending_.begin(), pending_.end(), cell));
+    } else if (const auto queued = std::find(pending_.begin(), pending_.end(), cell); queued != pending_.end()) {
+      pending_.erase(queued);
+      building_.erase(cell);
     }
     lock.unlock();
     collect_built();
