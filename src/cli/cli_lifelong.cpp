@@ -227,7 +227,7 @@ Action add_lifelong(CLI::App& app) {
       ->check(CLI::Range(0, 1 << 20));
   app.add_option("--exact-radius", p.exact_radius,
                  "goal tables exact up to this distance, estimated from cell distances beyond (0: exact; "
-                 "-1: 64 on state graphs of more than 2^18 states, else exact)")
+                 "-1: 64 when agents x states > 2^29, else exact)")
       ->capture_default_str()
       ->check(CLI::Range(-1, 0xFFFE));
   app.add_option("--max-fallback", p.max_fallback, "steps in a row taken from the last plan when over budget")

@@ -15,7 +15,9 @@
 namespace mawpf::lifelong {
 
 inline constexpr int kAutoRadius = 64;
-inline constexpr std::size_t kAutoRadiusStates = std::size_t{1} << 18;
+// agents x states of the state graph above which auto caps the tables: the
+// table work of a step grows with both (tasks finish at a rate ~ agents).
+inline constexpr std::size_t kAutoRadiusWork = std::size_t{1} << 29;
 
 struct LifelongParams {
   int steps = 1000;             // T
@@ -23,8 +25,8 @@ struct LifelongParams {
   int prefetch = 64;            // upcoming tasks whose tables a worker thread builds ahead (0: no worker)
   int table_cache_mb = 512;     // idle goal tables kept (LRU); tables in use are extra
   // Goal tables exact up to this distance, estimated beyond (0: exact
-  // everywhere); -1: kAutoRadius on state graphs of more than
-  // kAutoRadiusStates states, else exact (docs/decisions.md).
+  // everywhere); -1: kAutoRadius when agents x states exceeds kAutoRadiusWork,
+  // else exact (docs/decisions.md).
   int exact_radius = -1;
   int stuck_window = 100;       // W: steps without a new best distance that make an agent stuck
   bool unstick = true;          // priority boost for stuck agents (docs/decisions.md)

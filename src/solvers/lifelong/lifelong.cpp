@@ -33,13 +33,14 @@ constexpr int kShuffledRetries = 8;
 
 double tie_breaker(int d) { return static_cast<double>(std::min(d, 0xFFFE)) / 65536.0; }
 
-// -1 (auto): capped tables only where a full one is expensive. On
-// random-64-64-20 (about 52,000 states, a full table in about 0.5 ms) the estimate
-// beyond the radius lost a third of the throughput (stuck agents), on
-// warehouse-20-40-10-2-2 (620,096 states) 2% at 45% less CPU per step.
-int resolve_radius(int requested, const MotionModel& model) {
+// -1 (auto): capped tables only where exact ones cost too much per step.
+// The estimate costs throughput (warehouse-20-40-10-2-2, 3 seeds: -6% at 100
+// agents, -4% at 500, -2% at 1,000; random-64-64-20 at 100 agents: -34%,
+// stuck agents), while exact tables at 1,000 agents on the warehouse took
+// 38 ms of CPU per step against 21 ms.
+int resolve_radius(int requested, const MotionModel& model, int agents) {
   if (requested >= 0) return requested;
-  return model.num_states() > kAutoRadiusStates ? kAutoRadius : 0;
+  return model.num_states() * static_cast<std::size_t>(agents) > kAutoRadiusWork ? kAutoRadius : 0;
 }
 
 Instance planning_instance(const Instance& instance) {
@@ -57,7 +58,7 @@ class Planner {
         n_(instance_.num_agents()),
         dist_(instance_),
         tables_(*instance_.model, static_cast<std::size_t>(std::max(params.table_cache_mb, 0)) << 20,
-                params.prefetch > 0, resolve_radius(params.exact_radius, *instance_.model)),
+                params.prefetch > 0, resolve_radius(params.exact_radius, *instance_.model, n_)),
         assign_(n_, tasks),
         generator_(instance_, dist_, params.pibt, seed),
         rng_(seed ^ 0x5bd1e995ULL),
