@@ -35,7 +35,7 @@ double tie_breaker(int d) { return static_cast<double>(std::min(d, 0xFFFE)) / 65
 
 // -1 (auto): capped tables only where exact ones cost too much per step.
 // The estimate costs throughput (warehouse-20-40-10-2-2, 3 seeds: -6% at 100
-// agents, -4% at 500, -2% at 1,000; random-64-64-20 at 100 agents: -34%,
+// agents, -3% at 500, -2% at 1,000; random-64-64-20 at 100 agents: -34%,
 // stuck agents), while exact tables at 1,000 agents on the warehouse took
 // 38 ms of CPU per step against 21 ms.
 int resolve_radius(int requested, const MotionModel& model, int agents) {
