@@ -10,6 +10,7 @@
 #include <random>
 
 #include "mawpf/util/deadline.hpp"
+#include "mawpf/util/shuffle.hpp"
 #include "solvers/lifelong/goal_tables.hpp"
 #include "solvers/lifelong/task_assignment.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
@@ -32,6 +33,16 @@ constexpr int kShuffledRetries = 8;
 
 double tie_breaker(int d) { return static_cast<double>(std::min(d, 0xFFFE)) / 65536.0; }
 
+// -1 (auto): capped tables only where exact ones cost too much per step.
+// The estimate costs throughput (warehouse-20-40-10-2-2, 3 seeds: -6% at 100
+// agents, -3% at 500, -2% at 1,000; random-64-64-20 at 100 agents: -34%,
+// stuck agents), while exact tables at 1,000 agents on the warehouse took
+// 38 ms of CPU per step against 21 ms.
+int resolve_radius(int requested, const MotionModel& model, int agents) {
+  if (requested >= 0) return requested;
+  return model.num_states() * static_cast<std::size_t>(agents) > kAutoRadiusWork ? kAutoRadius : 0;
+}
+
 Instance planning_instance(const Instance& instance) {
   // The generator and its tables look at starts and the model only; the
   // scenario's goals play no part in a lifelong run.
@@ -47,7 +58,7 @@ class Planner {
         n_(instance_.num_agents()),
         dist_(instance_),
         tables_(*instance_.model, static_cast<std::size_t>(std::max(params.table_cache_mb, 0)) << 20,
-                params.prefetch > 0),
+                params.prefetch > 0, resolve_radius(params.exact_radius, *instance_.model, n_)),
         assign_(n_, tasks),
         generator_(instance_, dist_, params.pibt, seed),
         rng_(seed ^ 0x5bd1e995ULL),
@@ -169,7 +180,7 @@ bool Planner::plan_step(const Config& from, const Deadline& deadline, Config& ne
   ++result_.overrun_steps;
   std::vector<int> shuffled = agents;
   for (int attempt = 0; attempt <= kShuffledRetries; ++attempt) {
-    if (attempt > 0) std::shuffle(shuffled.begin(), shuffled.end(), rng_);
+    if (attempt > 0) portable_shuffle(shuffled, rng_);
     if (!generator_.generate(from, shuffled, {}, out_, Deadline())) continue;
     next = out_[0];
     keep_as_fallback();
@@ -192,6 +203,10 @@ void Planner::keep_as_fallback() {
 LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step) {
   result_.plan.push_back(instance_.starts);
   for (int i = 0; i < n_; ++i) bind_goal(i, instance_.starts[i]);
+  // Before the clock of step 1: run the first tables to their end (the exact
+  // radius, or the whole graph), else step 1 pays their page faults as PIBT
+  // queries states around each start (370 ms of CPU at 1,000 agents).
+  for (int i = 0; i < n_; ++i) dist_.agent(i).complete();
   tables_.prefetch(assign_.upcoming(params_.prefetch));
   StepInfo info;
   double total_ms = 0;
@@ -224,6 +239,8 @@ LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step)
   result_.tables_built_ahead = s.built_ahead;
   result_.tables_evicted = s.evicted;
   result_.tables_reused = s.reused;
+  result_.tables_waited = s.waited;
+  result_.exact_radius = tables_.exact_radius();
   result_.tables_peak_bytes = s.peak_bytes;
   return std::move(result_);
 }
