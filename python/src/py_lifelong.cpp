@@ -103,13 +103,8 @@ py::tuple check(const LifelongOutcome& r) {
 
 void write_view(const LifelongOutcome& r, const std::filesystem::path& path, const std::string& title) {
   const LifelongReport report = replay(r);
-  LifelongView view;  // each agent's task over time, as `mawpf view --tasks` shows it
-  const auto n = static_cast<std::size_t>(r.instance.num_agents());
-  for (std::size_t i = 0; i < n; ++i) view.first_task_cell.push_back(i < r.tasks.cells.size() ? r.tasks.cells[i] : -1);
-  for (std::size_t k = 0; k < report.finish_times.size(); ++k) {
-    const int next = report.next_tasks[k];
-    view.finishes.push_back({report.finish_times[k], report.finish_agents[k], next < 0 ? -1 : r.tasks.cells[next]});
-  }
+  // Each agent's task over time, as `mawpf view --tasks` shows it.
+  const LifelongView view = cli::lifelong_view(r.instance.num_agents(), r.tasks.cells, report);
   const std::string name = title.empty() ? "lifelong on " + r.instance.map_file : title;
   cli::write_text_file(path.string(), render_viewer_html(r.run.file, *r.instance.grid, report.violation, name, &view));
 }

@@ -33,6 +33,32 @@ void write_text_file(const std::string& path, const std::string& text, const std
   write_file_atomic(path, text);
 }
 
+LifelongView lifelong_view(int agents, const std::vector<int>& task_cells, const LifelongReport& report) {
+  LifelongView view;
+  const auto n = static_cast<std::size_t>(agents);
+  for (std::size_t i = 0; i < n; ++i) view.first_task_cell.push_back(i < task_cells.size() ? task_cells[i] : -1);
+  for (std::size_t k = 0; k < report.finish_times.size(); ++k) {
+    const int next = report.next_tasks[k];
+    view.finishes.push_back({report.finish_times[k], report.finish_agents[k], next < 0 ? -1 : task_cells[next]});
+  }
+  return view;
+}
+
+void add_instance_flags(CLI::App& app, std::uint64_t& seed, ModelFlags& model) {
+  app.add_option("--seed", seed, "random seed (also assigns headings of 9-field scenario lines)")
+      ->capture_default_str()
+      ->transform(strict_seed());
+  app.add_option("--vmax", model.vmax, "maximum speed (cells per step)")
+      ->capture_default_str()
+      ->transform(strict_int(1, ModelParams::kMaxVmax));
+  app.add_option("--trot", model.trot, "steps per 90-degree rotation")
+      ->capture_default_str()
+      ->transform(strict_int(1, ModelParams::kMaxTrot));
+  app.add_option("--follower", model.follower, "follower collisions: forbid | allow")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"forbid", "allow"}));
+}
+
 ModelParams ModelFlags::to_params() const {
   if (vmax < 1 || vmax > ModelParams::kMaxVmax) {
     throw UsageError("--vmax must be in [1, " + std::to_string(ModelParams::kMaxVmax) + "]");

@@ -1,17 +1,20 @@
 #pragma once
 // Helpers shared by the CLI subcommands.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "mawpf/io/file_safety.hpp"
+#include "mawpf/io/plan_export.hpp"
 #include "mawpf/io/result_io.hpp"
 #include "mawpf/io/scenario.hpp"
 #include "mawpf/io/tasks.hpp"
 
 #include "mawpf/model/grid.hpp"
 #include "mawpf/model/state.hpp"
+#include "mawpf/validate/lifelong_validator.hpp"
 
 namespace mawpf::cli {
 
@@ -37,6 +40,12 @@ struct ModelFlags {
   std::string follower = to_string(ModelParams{}.follower);
   ModelParams to_params() const;
 };
+// Each agent's task over time for the viewer page, from the lifelong
+// validator's replay of a result (mawpf view --tasks, LifelongResult.write_viewer).
+LifelongView lifelong_view(int agents, const std::vector<int>& task_cells, const LifelongReport& report);
+// --seed and the model flags (--vmax, --trot, --follower) of the commands
+// that build an instance from a scenario (solve, lifelong), strict parsers.
+void add_instance_flags(CLI::App& app, std::uint64_t& seed, ModelFlags& model);
 // -N: the largest agent count a result file may hold (result_io's bound).
 constexpr int kMaxAgents = 1 << 24;
 

@@ -216,18 +216,7 @@ Action add_gen_tasks(CLI::App& app) {
 void add_lifelong_setup_flags(CLI::App& app, LifelongFlags& f) {
   lifelong::LifelongParams& p = f.params;
   app.add_option("--steps", p.steps, "steps T of the run")->required()->transform(strict_int(1, kMaxSteps));
-  app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
-      ->capture_default_str()
-      ->transform(strict_seed());
-  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")
-      ->capture_default_str()
-      ->transform(strict_int(1, ModelParams::kMaxVmax));
-  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")
-      ->capture_default_str()
-      ->transform(strict_int(1, ModelParams::kMaxTrot));
-  app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"forbid", "allow"}));
+  add_instance_flags(app, f.seed, f.model);
   app.add_option("--step-time", p.step_time_ms, "planning budget per step in milliseconds")
       ->capture_default_str()
       ->transform(strict_positive("milliseconds"));

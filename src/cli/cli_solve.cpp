@@ -254,18 +254,7 @@ void add_solve_setup_flags(CLI::App& app, SolveFlags& f) {
                  "memory budget in MB (resident set): stop with status=memory beyond it (0: none)")
       ->capture_default_str()
       ->transform(strict_int(0, 1 << 30));
-  app.add_option("--seed", f.seed, "random seed (also assigns headings of 9-field scenario lines)")
-      ->capture_default_str()
-      ->transform(strict_seed());
-  app.add_option("--vmax", f.model.vmax, "maximum speed (cells per step)")
-      ->capture_default_str()
-      ->transform(strict_int(1, ModelParams::kMaxVmax));
-  app.add_option("--trot", f.model.trot, "steps per 90-degree rotation")
-      ->capture_default_str()
-      ->transform(strict_int(1, ModelParams::kMaxTrot));
-  app.add_option("--follower", f.model.follower, "follower collisions: forbid | allow")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"forbid", "allow"}));
+  add_instance_flags(app, f.seed, f.model);
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")
       ->capture_default_str()
       ->transform(strict_int(0, 9));

@@ -32,12 +32,7 @@ ValidationReport check_lifelong(const ViewFlags& f, const Instance& instance, co
   if (f.tasks.empty()) return validate_steps(instance, result.plan);
   const TaskList tasks = load_tasks_file(f.tasks, *instance.grid, f.files);
   const LifelongReport report = validate_lifelong_result(instance, result, tasks.cells);
-  const auto n = static_cast<std::size_t>(instance.num_agents());
-  for (std::size_t i = 0; i < n; ++i) view.first_task_cell.push_back(i < tasks.cells.size() ? tasks.cells[i] : -1);
-  for (std::size_t k = 0; k < report.finish_times.size(); ++k) {
-    const int next = report.next_tasks[k];
-    view.finishes.push_back({report.finish_times[k], report.finish_agents[k], next < 0 ? -1 : tasks.cells[next]});
-  }
+  view = lifelong_view(instance.num_agents(), tasks.cells, report);
   ValidationReport out;
   out.violation = report.violation;
   return out;
