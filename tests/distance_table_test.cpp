@@ -114,6 +114,30 @@ TEST(DistanceTable, CappedGoalCellTableIsExactUpToItsRadius) {
   }
 }
 
+// The same for a goal state (one-shot instances): exact up to R, estimates
+// beyond that keep the unreachable states unreachable.
+TEST(DistanceTable, CappedGoalStateTableIsExactUpToItsRadius) {
+  auto grid = testing::shared_map("random-32-32-20");
+  const Instance instance = generate_instance(grid, 4, ModelParams{}, 2);
+  const MotionModel& m = *instance.model;
+  for (const AgentState& goal : instance.goals) {
+    DistanceTable exact(m, goal), capped(m, goal, 12);
+    exact.complete();
+    capped.complete();
+    EXPECT_TRUE(capped.is_capped());
+    for (std::uint32_t i = 0; i < m.num_states(); ++i) {
+      const int d = exact.get_index(i), e = capped.get_index(i);
+      if (d <= 12) {
+        EXPECT_EQ(e, d) << "state " << i;
+      } else if (d == DistanceTable::kUnreachable) {
+        EXPECT_EQ(e, DistanceTable::kUnreachable) << "state " << i;
+      } else {
+        EXPECT_GT(e, 12) << "state " << i;
+      }
+    }
+  }
+}
+
 TEST(DistanceTable, TablesPerAgentGiveTheLowerBound) {
   auto grid = inline_map(".....\n.....");
   Instance instance = make_instance(grid, ModelParams{}, {at(*grid, 0, 0, 0, 0), at(*grid, 4, 1, 4, 0)},

@@ -117,5 +117,26 @@ TEST(Lacam, HonoursTheDeadline) {
   EXPECT_LT(probe.elapsed_ms(), 1000);
 }
 
+
+// The scalable heuristic (capped tables, exact c*_i by A*): valid plans, the
+// same exact soc_lb as with exact tables, the radius reported, and the same
+// seed giving the same plan.
+TEST(Lacam, CappedTablesSolveWithTheExactLowerBound) {
+  Instance instance = generate_instance(shared_map("warehouse-10-20-10-2-1"), 60, model(), 5);
+  SolveOptions exact = options(5), capped = options(5);
+  exact.params.tables.exact_radius = 0;
+  capped.params.tables.exact_radius = 8;
+  const Result a = lacam::solve(instance, exact);
+  const Result b = lacam::solve(instance, capped);
+  const Result c = lacam::solve(instance, capped);
+  expect_valid(instance, a);
+  expect_valid(instance, b);
+  ASSERT_TRUE(a.soc_lb && b.soc_lb);
+  EXPECT_EQ(*a.soc_lb, *b.soc_lb);
+  EXPECT_TRUE(b.soc_lb_exact);
+  EXPECT_EQ(*b.stats.find("exact_radius"), "8");
+  EXPECT_EQ(*a.stats.find("exact_radius"), "0");
+  EXPECT_EQ(b.plan, c.plan);
+}
 }  // namespace
 }  // namespace mawpf

@@ -24,6 +24,11 @@ namespace {
 void add_solver_flags(CLI::App& app, SolveFlags& f) {
   const std::set<std::string> pibt_like = {"pibt", "lacam"};
   auto bind = [&](CLI::Option* opt, std::set<std::string> solvers) { f.solver_flags.push_back({opt, solvers}); };
+  app.add_option("--exact-radius", f.params.tables.exact_radius,
+                 "distance tables exact up to this many steps from the goal, estimated beyond (0: exact; "
+                 "-1: " + std::to_string(f.params.tables.auto_radius) + " when agents x states > 2^29, else exact)")
+      ->capture_default_str()
+      ->transform(strict_int(-1, 0xFFFE));
   bind(app.add_flag("--pp-restarts", f.params.pp.restarts,
                     "pp: on failure retry with a random priority order until the time limit"),
        {"pp"});

@@ -35,28 +35,65 @@ void cell_bfs(const MotionModel& model, int goal, std::vector<std::uint16_t>& di
 }
 }  // namespace
 
-DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal)
-    : model_(&model),
-      goal_(goal),
-      label_(static_cast<std::uint16_t*>(std::calloc(model.num_states(), sizeof(std::uint16_t)))),
-      size_(model.num_states()) {
-  if (!label_) throw std::bad_alloc();
+DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal, int exact_radius)
+    : model_(&model), goal_(goal) {
+  allocate(exact_radius);
+  start_capped(goal.cell, exact_radius);
   const std::uint32_t g = model.index(goal);
-  label_[g] = 1;
+  *slot(g) = 1;
   frontier_.push_back(g);
 }
 
-DistanceTable::DistanceTable(const MotionModel& model, AtRestIn goal)
-    : model_(&model),
-      goal_{goal.cell, 0, 0},
-      label_(static_cast<std::uint16_t*>(std::calloc(model.num_states(), sizeof(std::uint16_t)))),
-      size_(model.num_states()) {
-  if (!label_) throw std::bad_alloc();
+DistanceTable::DistanceTable(const MotionModel& model, AtRestIn goal) : model_(&model), goal_{goal.cell, 0, 0} {
+  allocate(goal.exact_radius);
   start(goal);  // calloc'd labels are zero already: no fill, no pages touched
 }
 
+// Exact tables label every state of the dense index. Capped ones label only
+// states within R steps, whose cells lie within R * Vmax cells of the goal:
+// a window of cells around it, a small block from the heap (tens of KB at
+// R = 8 instead of 2 bytes per state of the map, and no fresh pages).
+// A window larger than a quarter of the dense table (large R on a small map)
+// is not worth it: the table is then dense, capped by the radius only.
+void DistanceTable::allocate(int exact_radius) {
+  radius_ = std::max(exact_radius, 0);
+  const Grid& grid = model_->grid();
+  const int span = 2 * radius_ * model_->vmax() + 1;
+  window_ = Window{0, 0, std::min(span, grid.width()), std::min(span, grid.height())};
+  const std::size_t window_states = static_cast<std::size_t>(window_.w) * window_.h * model_->states_per_cell();
+  windowed_ = radius_ > 0 && 4 * window_states <= model_->num_states();
+  size_ = windowed_ ? window_states : model_->num_states();
+  label_.reset(static_cast<std::uint16_t*>(std::calloc(size_, sizeof(std::uint16_t))));
+  if (!label_) throw std::bad_alloc();
+}
+
+void DistanceTable::place_window(int goal_cell) {
+  if (!windowed_) return;
+  const Grid& grid = model_->grid();
+  const int reach = radius_ * model_->vmax();
+  window_.x0 = std::clamp(grid.x(goal_cell) - reach, 0, grid.width() - window_.w);
+  window_.y0 = std::clamp(grid.y(goal_cell) - reach, 0, grid.height() - window_.h);
+}
+
+std::uint16_t* DistanceTable::slot(std::uint32_t index) const {
+  if (!windowed_) return label_.get() + index;
+  const int per_cell = model_->states_per_cell();
+  const int cell = model_->cell_of_index(index);
+  const Grid& grid = model_->grid();
+  const int x = grid.x(cell) - window_.x0, y = grid.y(cell) - window_.y0;
+  if (x < 0 || y < 0 || x >= window_.w || y >= window_.h) return nullptr;
+  return label_.get() + (static_cast<std::size_t>(y) * window_.w + x) * per_cell + index % per_cell;
+}
+
+bool DistanceTable::labelled(const AgentState& s) const {
+  const std::uint16_t* l = slot(model_->index(s));
+  return l && *l != 0;
+}
+
 void DistanceTable::reset(AtRestIn goal) {
-  if (radius_ > 0) {
+  if (std::max(goal.exact_radius, 0) != radius_) {
+    allocate(goal.exact_radius);
+  } else if (radius_ > 0 && !windowed_) {
     // Only states within R steps were labelled, so only cells within R * Vmax
     // moves of the old goal: clearing those beats a fill of the whole table
     // (memory bandwidth on the benchmark VM made the fill a tenth of a build).
@@ -71,28 +108,36 @@ void DistanceTable::reset(AtRestIn goal) {
   start(goal);
 }
 
+void DistanceTable::start_capped(int goal_cell, int exact_radius) {
+  frontier_.clear();
+  radius_ = std::max(exact_radius, 0);
+  capped_ = false;
+  place_window(goal_cell);
+  if (radius_ > 0) cell_bfs(*model_, goal_cell, cell_dist_, frontier_);
+}
+
 void DistanceTable::start(AtRestIn goal) {
   goal_ = AgentState{goal.cell, 0, 0};
-  frontier_.clear();
-  radius_ = std::max(goal.exact_radius, 0);
-  capped_ = false;
-  if (radius_ > 0) cell_bfs(*model_, goal.cell, cell_dist_, frontier_);
+  start_capped(goal.cell, goal.exact_radius);
   for (int h = 0; h < model_->num_headings(); ++h) {
     const std::uint32_t g = model_->index(AgentState{goal.cell, static_cast<std::uint8_t>(h), 0});
-    label_[g] = 1;  // distance 0
+    *slot(g) = 1;  // distance 0
     frontier_.push_back(g);
   }
 }
 
 void DistanceTable::expand_one() {
   const std::uint32_t current = frontier_.front();
+  const std::uint16_t current_label = *slot(current);
   // Labels are distance + 1, so the first state at distance R ends the search.
-  if (radius_ > 0 && label_[current] > radius_) {
+  // Expanded states are nearer than R, so their predecessors (one step, at
+  // most Vmax cells) lie in the window.
+  if (radius_ > 0 && current_label > radius_) {
     cap();
     return;
   }
   frontier_.pop_front();
-  const auto next_label = static_cast<std::uint16_t>(label_[current] + 1);
+  const auto next_label = static_cast<std::uint16_t>(current_label + 1);
   // The hot loop of every table: predecessors straight from the dense index,
   // without building AgentStates (same transitions as for_each_predecessor).
   const int per_cell = model_->states_per_cell();
@@ -104,18 +149,31 @@ void DistanceTable::expand_one() {
       from_cell -= p.move * model_->delta(p.direction);
     }
     const std::uint32_t prev = static_cast<std::uint32_t>(model_->passable_index(from_cell)) * per_cell + p.local;
-    if (label_[prev] != 0) continue;
-    label_[prev] = next_label;
+    std::uint16_t& label = windowed_ ? *slot(prev) : label_[prev];
+    if (label != 0) continue;
+    label = next_label;
     frontier_.push_back(prev);
   }
   if (frontier_.empty()) frontier_.shrink_to_fit();
 }
 
 std::uint16_t DistanceTable::get_index(std::uint32_t index) {
-  // Distances are final once assigned (BFS layers), so stop as soon as set.
-  while (label_[index] == 0 && !is_complete()) expand_one();
-  if (label_[index] == 0) return capped_ ? estimate(index) : kUnreachable;
-  return static_cast<std::uint16_t>(label_[index] - 1);
+  if (radius_ == 0) {
+    // Distances are final once assigned (BFS layers), so stop as soon as set.
+    while (label_[index] == 0 && !is_complete()) expand_one();
+    return label_[index] == 0 ? kUnreachable : static_cast<std::uint16_t>(label_[index] - 1);
+  }
+  // Capped: states farther than R * Vmax cells are beyond R steps, estimated
+  // without touching the labels (the common case for agents far from goal).
+  const std::uint16_t* l = slot(index);
+  if (!l || cell_dist_[index / model_->states_per_cell()] > radius_ * model_->vmax()) {
+    complete();  // the estimate's offset comes from the cap
+    if (capped_) return estimate(index);
+    if (!l) return kUnreachable;  // searched to the end without reaching R
+  }
+  while (*l == 0 && !is_complete()) expand_one();
+  if (*l == 0) return capped_ ? estimate(index) : kUnreachable;
+  return static_cast<std::uint16_t>(*l - 1);
 }
 
 // The frontier holds exactly the states at distance R (none of them expanded
@@ -164,9 +222,11 @@ std::uint16_t DistanceTable::get(const AgentState& s) {
 std::optional<std::uint16_t> DistanceTable::get_within(const AgentState& s, const Deadline& deadline) {
   if (!model_->is_valid_state(s)) return kUnreachable;
   const std::uint32_t index = model_->index(s);
-  while (label_[index] == 0 && !is_complete()) {
+  // Capped tables: a start outside the window still needs the cap (offset).
+  const std::uint16_t* l = slot(index);
+  while ((!l || *l == 0) && !is_complete()) {
     if (deadline.expired()) return std::nullopt;
-    for (int k = 0; k < kDeadlineStride && label_[index] == 0 && !is_complete(); ++k) expand_one();
+    for (int k = 0; k < kDeadlineStride && (!l || *l == 0) && !is_complete(); ++k) expand_one();
   }
   return get_index(index);
 }
@@ -180,11 +240,21 @@ std::size_t DistanceTable::bytes() const {
          cell_dist_.capacity() * sizeof(std::uint16_t);
 }
 
-DistanceTables::DistanceTables(const Instance& instance)
-    : instance_(&instance), tables_(instance.num_agents()) {}
+int resolve_exact_radius(int requested, const MotionModel& model, int agents, std::size_t auto_work,
+                         int auto_radius) {
+  if (requested >= 0) return requested;
+  return model.num_states() * static_cast<std::size_t>(agents) > auto_work ? auto_radius : 0;
+}
+
+DistanceTables::DistanceTables(const Instance& instance, int exact_radius)
+    : instance_(&instance), radius_(std::max(exact_radius, 0)), tables_(instance.num_agents()) {}
+
+std::shared_ptr<DistanceTable> DistanceTables::make(int i) const {
+  return std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i], radius_);
+}
 
 DistanceTable& DistanceTables::agent(int i) {
-  if (!tables_[i]) tables_[i] = std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i]);
+  if (!tables_[i]) tables_[i] = make(i);
   return *tables_[i];
 }
 
@@ -205,7 +275,7 @@ void DistanceTables::warm_up(int threads, const Deadline& deadline) {
   for_each_index_on_threads(
       instance_->num_agents(), threads,
       [&](int i) {
-        if (!tables_[i]) tables_[i] = std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i]);
+        if (!tables_[i]) tables_[i] = make(i);
         tables_[i]->get_within(instance_->starts[i], deadline);
       },
       [&] { return !deadline.expired(); });

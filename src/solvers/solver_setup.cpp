@@ -3,23 +3,33 @@
 #include <algorithm>
 #include <numeric>
 
+#include "mawpf/search/exact_distance.hpp"
 #include "mawpf/util/background_release.hpp"
 
 namespace mawpf {
 
 SolverSetup::SolverSetup(const Instance& instance, const SolveOptions& options)
-    : instance_(&instance), options_(&options), tables_(instance) {}
+    : instance_(&instance),
+      options_(&options),
+      tables_(instance, resolve_exact_radius(options.params.tables.exact_radius, *instance.model,
+                                             instance.num_agents(), options.params.tables.auto_work,
+                                             options.params.tables.auto_radius)) {}
 
 SolverSetup::~SolverSetup() {
   if (tables_.bytes() >= kBackgroundReleaseBytes) release_in_background(std::move(tables_));
 }
 
 std::optional<SolveStatus> SolverSetup::prepare() {
+  const double begin_ms = options_->deadline.elapsed_ms();
   tables_.warm_up(std::max(1, options_->threads), options_->deadline);
+  tables_ms_ = options_->deadline.elapsed_ms() - begin_ms;
   // A warm-up cut short leaves tables unfinished: reading c* now would
   // finish them past the deadline.
   if (options_->deadline.expired()) return SolveStatus::kTimeout;
-  distances_ = tables_.start_distances();
+  auto exact = exact_start_distances(*instance_, tables_, std::max(1, options_->threads), options_->deadline);
+  if (!exact) return SolveStatus::kTimeout;
+  distances_ = std::move(*exact);
+  distances_ms_ = options_->deadline.elapsed_ms() - begin_ms - tables_ms_;
   for (int d : distances_) {
     if (d == DistanceTable::kUnreachable) return SolveStatus::kUnsolvable;
   }
@@ -39,6 +49,9 @@ std::vector<int> SolverSetup::default_order() const {
 Result SolverSetup::make_result(SolveStatus status) const {
   Result result;
   result.status = status;
+  result.stats.set("exact_radius", static_cast<long long>(tables_.exact_radius()));
+  result.stats.set("tables_ms", static_cast<long long>(tables_ms_));
+  result.stats.set("start_distances_ms", static_cast<long long>(distances_ms_));
   if (prepared_) {
     result.soc_lb = lower_bound_;
     result.soc_lb_exact = true;

@@ -48,6 +48,8 @@ class SolverSetup {
   std::vector<int> distances_;
   long long lower_bound_ = 0;
   bool prepared_ = false;
+  double tables_ms_ = 0;     // table warm-up (up to each start)
+  double distances_ms_ = 0;  // exact c*_i beyond the tables (capped tables)
 };
 
 // Q_0..Q_k with k the longest path; agents that arrived earlier stay at

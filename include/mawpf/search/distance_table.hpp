@@ -8,6 +8,9 @@
 // resident as the search reaches them), plus the BFS frontier, which is
 // released when the search completes. 1000 agents on warehouse-20-40-10-2-2
 // (620,096 states at Vmax=2, Trot=2) cost 1000 x 1.24 MB = 1.24 GB.
+// Capped tables (exact_radius R > 0, the scalable heuristic) keep labels only
+// for a window of (2 R Vmax + 1)^2 cells around the goal plus 2 bytes of cell
+// distance per passable cell: 112 KB per agent on that map at R = 8.
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
@@ -25,8 +28,10 @@ class DistanceTable {
  public:
   static constexpr std::uint16_t kUnreachable = 0xFFFF;
 
-  // `model` is not owned and must outlive the table.
-  DistanceTable(const MotionModel& model, const AgentState& goal);
+  // `model` is not owned and must outlive the table. With `exact_radius`
+  // R > 0 the table is capped as for AtRestIn below (exact up to R steps,
+  // estimates beyond): the scalable heuristic of large fleets.
+  DistanceTable(const MotionModel& model, const AgentState& goal, int exact_radius = 0);
   // Distances to a goal *cell* (lifelong tasks, SPEC 8): every state of the
   // cell at rest, any heading, is a goal (a multi-source backward search).
   // With `exact_radius` R > 0 the search stops after the states at distance
@@ -57,11 +62,21 @@ class DistanceTable {
   bool is_complete() const { return frontier_.empty(); }
   // True when some distances are estimates (exact_radius reached).
   bool is_capped() const { return capped_; }
+  // True when `s`'s distance is known exactly already (labelled by the search).
+  bool labelled(const AgentState& s) const;
+  // 4-connected cell distances to the goal cell per passable index, kept by
+  // capped tables only (empty otherwise).
+  const std::vector<std::uint16_t>& cell_distances() const { return cell_dist_; }
   std::size_t bytes() const;
   const AgentState& goal() const { return goal_; }
 
  private:
+  void allocate(int exact_radius);
+  void place_window(int goal_cell);
+  // The label of a dense state index; nullptr outside a capped table's window.
+  std::uint16_t* slot(std::uint32_t index) const;
   void start(AtRestIn goal);  // seeds the search; labels must be zero
+  void start_capped(int goal_cell, int exact_radius);
   void expand_one();
   void cap();
   std::uint16_t estimate(std::uint32_t index) const;
@@ -78,6 +93,12 @@ class DistanceTable {
   };
   std::unique_ptr<std::uint16_t[], FreeDeleter> label_;
   std::size_t size_ = 0;
+  // Capped tables: the cells whose states have labels (a box around the goal).
+  struct Window {
+    int x0 = 0, y0 = 0, w = 0, h = 0;
+  };
+  Window window_;
+  bool windowed_ = false;  // labels only for the window's cells (else dense)
   // A deque frees its blocks as they drain, so the queue stays the size of
   // the BFS frontier, not of the table (a vector with a head index measured
   // no faster under callgrind).
@@ -90,6 +111,12 @@ class DistanceTable {
   std::vector<std::uint16_t> cell_dist_;
 };
 
+// The exact radius a run uses: `requested` when >= 0; else (auto) 0 (exact
+// tables) unless agents x states of the state graph exceed `auto_work`, then
+// `auto_radius`.
+int resolve_exact_radius(int requested, const MotionModel& model, int agents, std::size_t auto_work,
+                         int auto_radius);
+
 // c*_i of every agent, computed one table at a time per thread and dropped
 // right after (at most `threads` tables alive): for callers that need the
 // distances but not the tables (scenario generation, the result's soc_lb).
@@ -98,7 +125,9 @@ std::vector<int> start_distances_low_memory(const Instance& instance, int thread
 // One lazily created table per agent of an instance.
 class DistanceTables {
  public:
-  explicit DistanceTables(const Instance& instance);
+  // `exact_radius` as for DistanceTable (0: exact tables).
+  explicit DistanceTables(const Instance& instance, int exact_radius = 0);
+  int exact_radius() const { return radius_; }
   DistanceTable& agent(int i);
   // Makes agent i use `table` (shared, e.g. one table per lifelong task cell)
   // instead of the one for its instance goal.
@@ -118,7 +147,10 @@ class DistanceTables {
   std::size_t bytes() const;
 
  private:
+  std::shared_ptr<DistanceTable> make(int i) const;
+
   const Instance* instance_;
+  int radius_ = 0;
   std::vector<std::shared_ptr<DistanceTable>> tables_;
 };
 

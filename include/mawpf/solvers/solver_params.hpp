@@ -1,6 +1,7 @@
 #pragma once
 // Per-solver parameters. Each default is written here once; the CLI binds its
 // flags to these fields and prints these values as its defaults.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -109,7 +110,19 @@ struct Lns2Params {
   double decay_factor = 0.01;     // w <- (1 - decay) * w after an iteration without gain
 };
 
+// The distance tables every solver shares (solver_setup.hpp).
+struct TableParams {
+  // Exact radius R of the goal tables (DistanceTable): 0 = exact tables
+  // (2 bytes per state of the state graph per agent); R > 0 = exact up to R
+  // steps from the goal, an estimate beyond (the scalable heuristic of large
+  // fleets); -1 = auto: R = auto_radius once agents x states exceed auto_work.
+  int exact_radius = -1;
+  int auto_radius = 32;
+  std::size_t auto_work = std::size_t{1} << 29;
+};
+
 struct SolverParams {
+  TableParams tables;
   PpParams pp;
   PibtParams pibt;
   LacamParams lacam;

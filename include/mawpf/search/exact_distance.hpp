@@ -1,0 +1,81 @@
+#pragma once
+// c*_i without a full distance table: A* forward from the start over the
+// MAWPF state graph, guided by an admissible bound built from 4-connected cell
+// distances to the goal cell. Large fleets use capped tables (exact only near
+// the goal, DistanceTable's exact_radius); this keeps soc_lb exact for them
+// at a small fraction of a full backward search per agent.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "mawpf/model/instance.hpp"
+#include "mawpf/model/motion_model.hpp"
+#include "mawpf/search/distance_table.hpp"
+#include "mawpf/util/deadline.hpp"
+
+namespace mawpf {
+
+// A lower bound on the steps from a state to a goal state at rest, from the
+// cell distance D of the state's cell (SPEC 3): the speed profile must cover
+// at least D cells and end at v = 0 (speed changes by at most 1 per step),
+// the agent must first turn onto a cardinal heading if it is not on one (the
+// last turning step may accelerate), and at the goal cell it must turn to the
+// goal heading. Turns on the way are ignored, so the bound is admissible.
+class KinematicBound {
+ public:
+  explicit KinematicBound(const MotionModel& model);
+  // kUnreachable-free: `cell_distance` must be finite.
+  int operator()(const AgentState& s, int cell_distance, const AgentState& goal) const;
+
+ private:
+  // Steps from speed v to cover at least d cells and stop (d < kCruiseFrom),
+  // as a dynamic program; beyond it one step per Vmax cells.
+  int min_steps(int d, int v) const;
+  int rotations_to_cardinal(int heading) const;
+  int rotations_between(int a, int b) const;
+
+  const MotionModel* model_;
+  int cruise_from_ = 0;
+  std::vector<int> steps_;  // [d * (Vmax + 1) + v]
+};
+
+// The exact distance from a start to a goal state (SPEC 5) by A* with the
+// KinematicBound (bucketed by f, deepest first, reopening when a cheaper way
+// in is found, so the bound need not be consistent). One search serves many
+// agents of one model: its state-sized scratch is reset by the states it
+// touched, so no page of it is faulted in twice.
+class ExactDistanceSearch {
+ public:
+  explicit ExactDistanceSearch(const MotionModel& model);
+  // `cell_distance`: 4-connected cell distances to the goal cell per passable
+  // index (0xFFFF: unreachable). Returns the distance, -1 when there is no
+  // path, or nullopt when the deadline passed first (checked every few
+  // thousand expansions).
+  std::optional<int> run(std::span<const std::uint16_t> cell_distance, const AgentState& start,
+                         const AgentState& goal, const Deadline& deadline);
+  long long expansions() const { return expansions_; }  // over all runs
+
+ private:
+  void clear();
+
+  const MotionModel* model_;
+  KinematicBound bound_;
+  std::vector<std::uint16_t> g_plus_one_;  // per state: g + 1, 0 = not reached
+  std::vector<std::uint32_t> touched_;
+  struct Entry {
+    std::uint32_t state;
+    std::uint16_t g;
+  };
+  std::vector<std::vector<Entry>> buckets_;
+  long long expansions_ = 0;
+};
+
+// c*_i of every agent from its table where the table knows it exactly (exact
+// tables, or starts within a capped table's radius), else by exact_distance,
+// on `threads` threads; nullopt when the deadline passed first.
+// kUnreachable entries mean no path.
+std::optional<std::vector<int>> exact_start_distances(const Instance& instance, DistanceTables& tables,
+                                                      int threads, const Deadline& deadline);
+
+}  // namespace mawpf
