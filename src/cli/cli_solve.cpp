@@ -36,6 +36,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->transform(strict_int(1, 32)),
        pibt_like);
+  bind(app.add_option("--candidate-cache-mb", f.params.pibt.candidate_cache_mb,
+                      "pibt/lacam: budget of the cache of candidate paths per start state (MB)")
+           ->capture_default_str()
+           ->transform(strict_int(1, 1 << 20)),
+       pibt_like);
   bind(app.add_flag("--no-prune", f.no_prune, "pibt/lacam: keep all candidate paths"), pibt_like);
   bind(app.add_flag("--no-division-sort", f.no_division_sort, "pibt/lacam: sort all candidates at once"),
        pibt_like);

@@ -40,6 +40,9 @@ struct PibtParams {
   // rarely binds: on random-64-64-20 with 200 agents 87% of all calls come
   // from subtrees of at most 1000 calls. Not a CLI flag.
   long long subtree_budget = 1000;
+  // Budget of the cache of candidate paths per start state (HorizonPaths);
+  // the oldest entries are dropped beyond it.
+  int candidate_cache_mb = 512;
   // A rolling-horizon PIBT run gives up (failed) after this many committed
   // steps. Not a CLI flag.
   long long max_steps = 100000;

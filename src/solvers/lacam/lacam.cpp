@@ -215,6 +215,7 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("generator_failures", g.failures + check_failures_);
   result.stats.set("pibt_calls", g.pibt_calls);
   result.stats.set("restarts", restarts_);
+  result.stats.set("candidate_enumerations", generator_.candidate_enumerations());
   return result;
 }
 

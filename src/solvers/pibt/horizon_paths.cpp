@@ -72,6 +72,7 @@ const CandidateSet& HorizonPaths::get(const AgentState& start) {
   const std::uint32_t key = model_->index(start);
   std::unique_ptr<CandidateSet>& slot = cache_[key];
   if (!slot) {
+    ++enumerations_;
     slot = enumerate(start);
     cache_bytes_ += slot->bytes();
     cached_.push_back(key);

@@ -76,6 +76,7 @@ class HorizonPaths {
   void trim();
   std::size_t cache_size() const { return cached_.size(); }
   std::size_t cache_bytes() const { return cache_bytes_; }
+  long long enumerations() const { return enumerations_; }  // cache misses so far
 
   // The stop path of `s` padded with stays to L states (written to `out`).
   void stop_path(const AgentState& s, std::span<AgentState> out) const;
@@ -97,6 +98,7 @@ class HorizonPaths {
   bool prune_;
   std::size_t max_cache_bytes_;
   std::size_t cache_bytes_ = 0;
+  long long enumerations_ = 0;
   std::vector<std::unique_ptr<CandidateSet>> cache_;  // per state index (dense)
   std::deque<std::uint32_t> cached_;                   // state indices present in cache_, oldest first
   CandidateSet empty_;                                 // for states outside the model

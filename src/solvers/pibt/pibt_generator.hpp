@@ -71,6 +71,7 @@ class Generator {
   // True when the single step from -> to is collision-free (SPEC 4).
   bool step_is_free(const Config& from, const Config& to);
   const GeneratorStats& stats() const { return stats_; }
+  long long candidate_enumerations() const { return paths_.enumerations(); }
   // Drops agent i's cached candidate ranking: needed when its distance table
   // changes while its state does not (lifelong: a new task).
   void forget_ranking(int i) { rankings_[i] = Ranking{}; }
