@@ -60,8 +60,8 @@ TEST(PibtHorizonPaths, CandidatesAreLegalAndPrunedByEnds) {
   MotionModel m(*grid, model());
   const AgentState start = at(*grid, 2, 1, 0, 0);
   HorizonPaths pruned(m, 4, true), all(m, 4, false);
-  const CandidateSet& p = pruned.get(start);
-  const CandidateSet& a = all.get(start);
+  const CandidateView p = pruned.get(start);
+  const CandidateView a = all.get(start);
   ASSERT_GT(p.size(), 0u);
   EXPECT_LT(p.size(), a.size());
   std::set<std::pair<AgentState, AgentState>> ends;
@@ -76,7 +76,7 @@ TEST(PibtHorizonPaths, CandidatesAreLegalAndPrunedByEnds) {
       moves += s != prev;
       prev = s;
     }
-    EXPECT_EQ(moves, p.moves[k]);
+    EXPECT_EQ(moves, p.moves(k));
     EXPECT_EQ(p.first(k), path.front());
     EXPECT_TRUE(m.stop_path_is_free(path.back()));
     EXPECT_TRUE(ends.insert({path.front(), path.back()}).second) << "duplicate (first, last)";
@@ -87,12 +87,12 @@ TEST(PibtHorizonPaths, CandidatesAreLegalAndPrunedByEnds) {
     a.path(k, path);
     auto key = std::pair{path.front(), path.back()};
     auto it = best.find(key);
-    if (it == best.end() || it->second > a.moves[k]) best[key] = a.moves[k];
+    if (it == best.end() || it->second > a.moves(k)) best[key] = a.moves(k);
   }
   EXPECT_EQ(best.size(), p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
     p.path(k, path);
-    EXPECT_EQ(best[std::pair(path.front(), path.back())], p.moves[k]);
+    EXPECT_EQ(best[std::pair(path.front(), path.back())], p.moves(k));
   }
 }
 

@@ -165,12 +165,13 @@ std::uint16_t DistanceTable::get_index(std::uint32_t index) {
   }
   // Capped: states farther than R * Vmax cells are beyond R steps, estimated
   // without touching the labels (the common case for agents far from goal).
-  const std::uint16_t* l = slot(index);
-  if (!l || cell_dist_[index / model_->states_per_cell()] > radius_ * model_->vmax()) {
+  if (cell_dist_[index / model_->states_per_cell()] > radius_ * model_->vmax()) {
     complete();  // the estimate's offset comes from the cap
-    if (capped_) return estimate(index);
-    if (!l) return kUnreachable;  // searched to the end without reaching R
+    // Not capped: searched to the end before R, so a farther state is unreachable.
+    return capped_ ? estimate(index) : kUnreachable;
   }
+  const std::uint16_t* l = slot(index);
+  if (!l) return capped_ ? estimate(index) : kUnreachable;  // cannot happen within R * Vmax
   while (*l == 0 && !is_complete()) expand_one();
   if (*l == 0) return capped_ ? estimate(index) : kUnreachable;
   return static_cast<std::uint16_t>(*l - 1);

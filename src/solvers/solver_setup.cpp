@@ -52,6 +52,8 @@ Result SolverSetup::make_result(SolveStatus status) const {
   result.stats.set("exact_radius", static_cast<long long>(tables_.exact_radius()));
   result.stats.set("tables_ms", static_cast<long long>(tables_ms_));
   result.stats.set("start_distances_ms", static_cast<long long>(distances_ms_));
+  const int n = std::max(instance_->num_agents(), 1);
+  result.stats.set("table_bytes_per_agent", static_cast<long long>(tables_.bytes() / static_cast<std::size_t>(n)));
   if (prepared_) {
     result.soc_lb = lower_bound_;
     result.soc_lb_exact = true;

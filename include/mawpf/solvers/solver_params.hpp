@@ -120,7 +120,7 @@ struct TableParams {
   // steps from the goal, an estimate beyond (the scalable heuristic of large
   // fleets); -1 = auto: R = auto_radius once agents x states exceed auto_work.
   int exact_radius = -1;
-  int auto_radius = 32;
+  int auto_radius = 16;
   std::size_t auto_work = std::size_t{1} << 29;
 };
 

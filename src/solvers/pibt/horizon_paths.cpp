@@ -7,7 +7,7 @@ namespace mawpf {
 
 std::size_t CandidateSet::bytes() const {
   return sizeof(CandidateSet) + nodes.capacity() * sizeof(Node) +
-         (leaf.capacity() + chains.capacity() + last_index.capacity()) * sizeof(std::uint32_t) + moves.capacity() +
+         (leaf.capacity() + chains.capacity()) * sizeof(std::uint32_t) + moves.capacity() +
          first_of.capacity() + firsts.capacity() * sizeof(AgentState);
 }
 
@@ -34,8 +34,38 @@ HorizonPaths::HorizonPaths(const MotionModel& model, int horizon, bool prune,
     : model_(&model), horizon_(horizon), prune_(prune), max_cache_bytes_(max_cache_bytes) {
   if (horizon < 1 || horizon > 32) throw std::invalid_argument("horizon must be in [1, 32]");
   if (!build_successor_graph(deadline)) return;  // ready_ stays false
+  // Movement over L steps, then the stop path of the last state.
+  reach_ = horizon * model.vmax() + model.vmax() * (model.vmax() + 1) / 2;
+  shared_ = reach_ <= kMaxSharedReach;
   const std::size_t n = model.num_states();
-  ready_ = grow_within(cache_, n, deadline) && grow_within(slot_, n, deadline) && grow_within(stamp_, n, deadline);
+  class_of_.assign(n / model.states_per_cell(), -1);
+  ready_ = grow_within(slot_, n, deadline) && grow_within(stamp_, n, deadline);
+}
+
+int HorizonPaths::window_class(int cell) {
+  const int p = model_->passable_index(cell);
+  if (class_of_[p] >= 0) return class_of_[p];
+  if (!shared_) return class_of_[p] = p;
+  const Grid& grid = model_->grid();
+  const int x0 = grid.x(cell), y0 = grid.y(cell);
+  std::string bits;
+  bits.reserve(static_cast<std::size_t>((2 * reach_ + 1) * (2 * reach_ + 1) / 8 + 1));
+  unsigned char byte = 0;
+  int used = 0;
+  for (int y = y0 - reach_; y <= y0 + reach_; ++y) {
+    for (int x = x0 - reach_; x <= x0 + reach_; ++x) {
+      const bool free = x >= 0 && y >= 0 && x < grid.width() && y < grid.height() && grid.passable(grid.cell(x, y));
+      byte = static_cast<unsigned char>(byte | (free ? 1 : 0) << used);
+      if (++used == 8) {
+        bits.push_back(static_cast<char>(byte));
+        byte = 0;
+        used = 0;
+      }
+    }
+  }
+  bits.push_back(static_cast<char>(byte));
+  const auto [it, added] = classes_.try_emplace(std::move(bits), static_cast<int>(classes_.size()));
+  return class_of_[p] = it->second;
 }
 
 bool HorizonPaths::build_successor_graph(const Deadline* deadline) {
@@ -67,9 +97,12 @@ bool HorizonPaths::build_successor_graph(const Deadline* deadline) {
   return true;
 }
 
-const CandidateSet& HorizonPaths::get(const AgentState& start) {
-  if (!model_->is_valid_state(start)) return empty_;
-  const std::uint32_t key = model_->index(start);
+CandidateView HorizonPaths::get(const AgentState& start) {
+  if (!model_->is_valid_state(start)) return CandidateView(empty_, *model_, 0);
+  const int per_cell = model_->states_per_cell();
+  const auto key = static_cast<std::uint32_t>(window_class(start.cell) * per_cell +
+                                              static_cast<int>(model_->index(start) % per_cell));
+  if (key >= cache_.size()) cache_.resize(std::max<std::size_t>(key + 1, 2 * cache_.size()));
   std::unique_ptr<CandidateSet>& slot = cache_[key];
   if (!slot) {
     ++enumerations_;
@@ -77,7 +110,7 @@ const CandidateSet& HorizonPaths::get(const AgentState& start) {
     cache_bytes_ += slot->bytes();
     cached_.push_back(key);
   }
-  return *slot;
+  return CandidateView(*slot, *model_, start.cell);
 }
 
 // Oldest entries first, only down to the budget: dropping the whole cache at
@@ -107,7 +140,6 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   scratch.nodes.clear();
   scratch.leaf.clear();
   scratch.chains.clear();
-  scratch.last_index.clear();
   scratch.moves.clear();
   scratch.first_of.clear();
   scratch.firsts.clear();
@@ -123,13 +155,15 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
       }
     }
   }
+  // Cells relative to the start, so that starts with the same window share the set.
+  for (auto& node : scratch.nodes) node.state.cell -= start.cell;
+  for (auto& first : scratch.firsts) first.cell -= start.cell;
   // Copy into exactly sized vectors (the scratch ones grew geometrically).
   auto set = std::make_unique<CandidateSet>();
   set->horizon = horizon_;
   set->nodes.assign(scratch.nodes.begin(), scratch.nodes.end());
   set->leaf.assign(scratch.leaf.begin(), scratch.leaf.end());
   set->chains.assign(scratch.chains.begin(), scratch.chains.end());
-  set->last_index.assign(scratch.last_index.begin(), scratch.last_index.end());
   set->moves.assign(scratch.moves.begin(), scratch.moves.end());
   set->first_of.assign(scratch.first_of.begin(), scratch.first_of.end());
   set->firsts.assign(scratch.firsts.begin(), scratch.firsts.end());
@@ -141,12 +175,11 @@ std::uint32_t HorizonPaths::add_node(CandidateSet& set, std::uint32_t state, std
   return static_cast<std::uint32_t>(set.nodes.size() - 1);
 }
 
-void HorizonPaths::add_leaf(CandidateSet& set, std::uint32_t node, std::uint32_t state, int moves) {
+void HorizonPaths::add_leaf(CandidateSet& set, std::uint32_t node, int moves) {
   set.leaf.push_back(node);
   const std::size_t begin = set.chains.size();
   set.chains.resize(begin + horizon_);
   for (std::uint32_t at = node, t = horizon_; t-- > 0; at = set.nodes[at].parent) set.chains[begin + t] = at;
-  set.last_index.push_back(state);
   set.moves.push_back(static_cast<std::uint8_t>(moves));
   set.first_of.push_back(static_cast<std::uint8_t>(set.firsts.size() - 1));
 }
@@ -154,7 +187,7 @@ void HorizonPaths::add_leaf(CandidateSet& set, std::uint32_t node, std::uint32_t
 // Every sequence (no pruning): a trie of the enumerated paths.
 void HorizonPaths::dfs(CandidateSet& set, std::uint32_t s, std::uint32_t parent, int depth, int moves) {
   if (depth == horizon_) {
-    add_leaf(set, parent, s, moves);
+    add_leaf(set, parent, moves);
     return;
   }
   for (const std::uint32_t next : successors(s)) {
@@ -203,7 +236,7 @@ void HorizonPaths::best_paths(CandidateSet& set, std::uint32_t start, std::uint3
     layer_begin = layer_end;
   }
   for (std::size_t k = layer_begin; k < labels_.size(); ++k) {
-    add_leaf(set, static_cast<std::uint32_t>(base + k), labels_[k].state, labels_[k].moves);
+    add_leaf(set, static_cast<std::uint32_t>(base + k), labels_[k].moves);
   }
 }
 

@@ -13,10 +13,19 @@
 // (moves, arrival) compose along a path, so the pruned set is computed by a
 // layered dynamic program per first state instead of enumerating every
 // sequence; without pruning every sequence is enumerated by DFS.
+//
+// The candidates depend only on the start's (heading, speed) and on which
+// cells are passable within reach (L * Vmax cells of movement and the stop
+// path beyond): starts whose windows of cells look the same share one set,
+// stored with cells relative to the start cell. On warehouse-20-40-10-2-2
+// the 38,756 passable cells have 2,761 distinct windows, so most of LaCAM's
+// enumerations (92,000 at 1,000 agents) become cache hits.
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <span>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "mawpf/model/motion_model.hpp"
@@ -30,6 +39,7 @@ namespace mawpf {
 // path from the first step to node leaf[k] (the L states after the start),
 // whose node ids are also stored flat in chains[k*L .. k*L+L) so that a
 // check needs no pointer chasing.
+// Cells of the states are relative to the start cell (see CandidateView).
 struct CandidateSet {
   static constexpr std::uint32_t kRoot = 0xFFFFFFFFu;
   struct Node {
@@ -40,21 +50,44 @@ struct CandidateSet {
   std::vector<Node> nodes;
   std::vector<std::uint32_t> leaf;        // node of the last state
   std::vector<std::uint32_t> chains;      // node ids of each candidate, first step first
-  std::vector<std::uint32_t> last_index;  // MotionModel::index of the last state
   std::vector<std::uint8_t> moves;        // number of state-changing steps
   std::vector<std::uint8_t> first_of;     // index into `firsts`
   std::vector<AgentState> firsts;         // the distinct first states
 
   std::size_t size() const { return moves.size(); }
   const AgentState& first(std::size_t k) const { return firsts[first_of[k]]; }
-  // Writes candidate k's L states to `out` (size L).
-  void path(std::size_t k, std::span<AgentState> out) const {
-    const std::uint32_t* ids = chain(k);
-    for (std::size_t t = 0; t < out.size(); ++t) out[t] = nodes[ids[t]].state;
-  }
   // The L node ids of candidate k, first step first.
   const std::uint32_t* chain(std::size_t k) const { return chains.data() + k * horizon; }
   std::size_t bytes() const;
+};
+
+// A shared candidate set placed at a start cell: states with absolute cells.
+class CandidateView {
+ public:
+  CandidateView(const CandidateSet& set, const MotionModel& model, int start_cell)
+      : set_(&set), model_(&model), base_(start_cell) {}
+  std::size_t size() const { return set_->size(); }
+  std::size_t num_nodes() const { return set_->nodes.size(); }
+  AgentState state(std::uint32_t node) const { return placed(set_->nodes[node].state); }
+  AgentState first(std::size_t k) const { return placed(set_->first(k)); }
+  const std::uint32_t* chain(std::size_t k) const { return set_->chain(k); }
+  int moves(std::size_t k) const { return set_->moves[k]; }
+  // MotionModel::index of candidate k's last state.
+  std::uint32_t last_index(std::size_t k) const { return model_->index(state(set_->leaf[k])); }
+  // Writes candidate k's L states to `out` (size L).
+  void path(std::size_t k, std::span<AgentState> out) const {
+    const std::uint32_t* ids = chain(k);
+    for (std::size_t t = 0; t < out.size(); ++t) out[t] = state(ids[t]);
+  }
+
+ private:
+  AgentState placed(AgentState s) const {
+    s.cell += base_;
+    return s;
+  }
+  const CandidateSet* set_;
+  const MotionModel* model_;
+  int base_;
 };
 
 class HorizonPaths {
@@ -69,12 +102,13 @@ class HorizonPaths {
   bool ready() const { return ready_; }
 
   int horizon() const { return horizon_; }
-  // The candidates of `start` (cached). The reference stays valid until trim().
-  const CandidateSet& get(const AgentState& start);
+  // The candidates of `start` (cached). The view stays valid until trim().
+  CandidateView get(const AgentState& start);
   // Drops the oldest entries while the cache exceeds its budget (FIFO); call
   // between generator calls.
   void trim();
   std::size_t cache_size() const { return cached_.size(); }
+  int window_classes() const { return static_cast<int>(classes_.size()); }
   std::size_t cache_bytes() const { return cache_bytes_; }
   long long enumerations() const { return enumerations_; }  // cache misses so far
 
@@ -87,11 +121,17 @@ class HorizonPaths {
     return {succ_.data() + succ_begin_[s], succ_begin_[s + 1] - succ_begin_[s]};
   }
   bool build_successor_graph(const Deadline* deadline);  // false: stopped at the deadline
+  // The class of a passable cell's window (cells within reach_), numbered in
+  // order of first use; with sharing off, the passable index.
+  int window_class(int cell);
   std::unique_ptr<CandidateSet> enumerate(const AgentState& start);
   void dfs(CandidateSet& set, std::uint32_t s, std::uint32_t parent, int depth, int moves);
   void best_paths(CandidateSet& set, std::uint32_t start, std::uint32_t first);
   std::uint32_t add_node(CandidateSet& set, std::uint32_t state, std::uint32_t parent);
-  void add_leaf(CandidateSet& set, std::uint32_t node, std::uint32_t state, int moves);
+  void add_leaf(CandidateSet& set, std::uint32_t node, int moves);
+  // Windows wider than this are not compared (long horizons, high speeds):
+  // every cell is then its own class.
+  static constexpr int kMaxSharedReach = 24;
 
   const MotionModel* model_;
   int horizon_;
@@ -99,8 +139,13 @@ class HorizonPaths {
   std::size_t max_cache_bytes_;
   std::size_t cache_bytes_ = 0;
   long long enumerations_ = 0;
-  std::vector<std::unique_ptr<CandidateSet>> cache_;  // per state index (dense)
-  std::deque<std::uint32_t> cached_;                   // state indices present in cache_, oldest first
+  // Sets per (window class, local slot of (heading, speed)), grown as classes appear.
+  std::vector<std::unique_ptr<CandidateSet>> cache_;
+  std::deque<std::uint32_t> cached_;  // keys present in cache_, oldest first
+  int reach_ = 0;                     // window radius in cells
+  bool shared_ = false;               // windows small enough to compare
+  std::vector<std::int32_t> class_of_;  // per passable index, -1 = not seen yet
+  std::unordered_map<std::string, int> classes_;  // window bits -> class
   CandidateSet empty_;                                 // for states outside the model
   std::vector<std::uint8_t> dead_;          // per state index: no free stop path
   std::vector<AgentState> state_of_;       // state index -> state

@@ -133,22 +133,22 @@ bool Generator::step_is_free(const Config& from, const Config& to) {
   return ok;
 }
 
-std::uint64_t Generator::make_key(DistanceTable& table, const CandidateSet& cands, std::size_t k,
+std::uint64_t Generator::make_key(DistanceTable& table, const CandidateView& cands, std::size_t k,
                                   std::uint64_t salt) {
-  const std::uint64_t d = table.get_index(cands.last_index[k]);
+  const std::uint64_t d = table.get_index(cands.last_index(k));
   if (d == DistanceTable::kUnreachable) return kNoKey;
   const std::uint64_t tie = mix64(salt ^ k) & kTieMask;
   return (d << (kMovesBits + kTieBits + kIndexBits)) |
-         (static_cast<std::uint64_t>(cands.moves[k]) << (kTieBits + kIndexBits)) | (tie << kIndexBits) | k;
+         (static_cast<std::uint64_t>(cands.moves(k)) << (kTieBits + kIndexBits)) | (tie << kIndexBits) | k;
 }
 
 bool Generator::plan(int i) {
   ++stats_.pibt_calls;
   if ((stats_.pibt_calls & 255) == 0 && deadline_->expired()) aborted_ = true;
   if (aborted_) return false;
-  const CandidateSet& cands = paths_.get((*from_)[i]);
+  const CandidateView cands = paths_.get((*from_)[i]);
   const std::size_t memo = memo_.size();
-  memo_.resize(memo + cands.nodes.size());
+  memo_.resize(memo + cands.num_nodes());
   const bool ok = params_.division_sort ? plan_division_sort(i, cands, memo) : plan_full_sort(i, cands, memo);
   memo_.resize(memo);
   return ok;
@@ -156,20 +156,20 @@ bool Generator::plan(int i) {
 
 // Checks candidate k step by step against the reservations, sharing the
 // verdict on common prefixes through the call's node memo.
-bool Generator::path_is_free(int i, const CandidateSet& cands, std::size_t k, std::size_t memo) {
+bool Generator::path_is_free(int i, const CandidateView& cands, std::size_t k, std::size_t memo) {
   const std::uint32_t* ids = cands.chain(k);
   AgentState prev = (*from_)[i];
   for (int t = 0; t < horizon_; ++t) {
-    const auto& node = cands.nodes[ids[t]];
+    const AgentState state = cands.state(ids[t]);
     std::uint8_t& verdict = memo_[memo + ids[t]];
-    if (verdict == 0) verdict = reservation_.step_collides(t, prev, node.state) ? 2 : 1;
+    if (verdict == 0) verdict = reservation_.step_collides(t, prev, state) ? 2 : 1;
     if (verdict == 2) return false;
-    prev = node.state;
+    prev = state;
   }
   return true;
 }
 
-bool Generator::try_candidate(int i, const CandidateSet& cands, std::uint64_t key, std::size_t memo) {
+bool Generator::try_candidate(int i, const CandidateView& cands, std::uint64_t key, std::size_t memo) {
   const std::size_t k = key & kIndexMask;
   if (has_fixed_[i] && cands.first(k) != fixed_[i]) return false;
   if (!path_is_free(i, cands, k, memo)) return false;
@@ -178,7 +178,7 @@ bool Generator::try_candidate(int i, const CandidateSet& cands, std::uint64_t ke
 }
 
 // Ranks every candidate with one full sort per call (no division sort).
-bool Generator::plan_full_sort(int i, const CandidateSet& cands, std::size_t memo) {
+bool Generator::plan_full_sort(int i, const CandidateView& cands, std::size_t memo) {
   DistanceTable& table = dist_->agent(i);
   const std::uint64_t salt = rng_();
   const std::size_t begin = keys_.size();
@@ -194,7 +194,7 @@ bool Generator::plan_full_sort(int i, const CandidateSet& cands, std::size_t mem
   return ok;
 }
 
-void Generator::refresh_ranking(int i, const CandidateSet& cands) {
+void Generator::refresh_ranking(int i, const CandidateView& cands) {
   Ranking& r = rankings_[i];
   const std::uint32_t start = model_->index((*from_)[i]);
   if (r.start == start) return;
@@ -219,7 +219,7 @@ void Generator::extend_ranking(Ranking& r) const {
   r.sorted = next;
 }
 
-bool Generator::plan_division_sort(int i, const CandidateSet& cands, std::size_t memo) {
+bool Generator::plan_division_sort(int i, const CandidateView& cands, std::size_t memo) {
   refresh_ranking(i, cands);
   Ranking& r = rankings_[i];
   const auto group_of = [](std::uint64_t key) { return key >> (kTieBits + kIndexBits); };

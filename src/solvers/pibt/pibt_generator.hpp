@@ -85,13 +85,13 @@ class Generator {
   void build_touch_index();
   void teardown(std::span<const Constraint> constraints);
   bool plan(int i);
-  bool plan_full_sort(int i, const CandidateSet& cands, std::size_t memo);
-  bool plan_division_sort(int i, const CandidateSet& cands, std::size_t memo);
-  bool try_candidate(int i, const CandidateSet& cands, std::uint64_t key, std::size_t memo);
-  bool path_is_free(int i, const CandidateSet& cands, std::size_t k, std::size_t memo);
+  bool plan_full_sort(int i, const CandidateView& cands, std::size_t memo);
+  bool plan_division_sort(int i, const CandidateView& cands, std::size_t memo);
+  bool try_candidate(int i, const CandidateView& cands, std::uint64_t key, std::size_t memo);
+  bool path_is_free(int i, const CandidateView& cands, std::size_t k, std::size_t memo);
   bool commit(int i);
   bool inherit(int i);
-  std::uint64_t make_key(DistanceTable& table, const CandidateSet& cands, std::size_t k, std::uint64_t salt);
+  std::uint64_t make_key(DistanceTable& table, const CandidateView& cands, std::size_t k, std::uint64_t salt);
 
   // Division sort state of one agent: keys of its candidates from `start`,
   // sorted in [0, sorted) and not smaller than that prefix beyond it.
@@ -100,7 +100,7 @@ class Generator {
     std::vector<std::uint64_t> keys;
     std::size_t sorted = 0;
   };
-  void refresh_ranking(int i, const CandidateSet& cands);
+  void refresh_ranking(int i, const CandidateView& cands);
   void extend_ranking(Ranking& r) const;
 
   const Instance* instance_;
