@@ -74,6 +74,30 @@ TEST(LacamAnytime, SameSeedSamePlanAndRefinementImproves) {
   EXPECT_GT(stat(a, "refine_improvements"), 0);
 }
 
+// Threshold acceptance (refine_anneal): the current plan may get worse, but
+// the plan returned is the best one seen (the last and lowest point of the
+// curve), valid, and the same for the same seed.
+TEST(LacamAnytime, AnnealingReturnsTheBestPlan) {
+  const Instance instance = generated("random-32-32-20", 70, 2);
+  SolveOptions o = anytime_options(5, AnytimeMode::kRefine, 300);
+  o.params.lacam.refine_anneal = 3.0;
+  const Result a = lacam::solve(instance, o);
+  const Result b = lacam::solve(instance, o);
+  expect_valid(instance, a);
+  EXPECT_EQ(a.plan, b.plan);
+  EXPECT_GT(stat(a, "refine_worsenings"), 0);
+  const std::string* curve = a.stats.find("soc_over_time");
+  ASSERT_NE(curve, nullptr);
+  long long lowest = stat(a, "first_solution_soc"), last = lowest;
+  for (std::size_t k = curve->find(':'); k != std::string::npos; k = curve->find(':', k + 1)) {
+    last = std::stoll(curve->substr(k + 1));
+    lowest = std::min(lowest, last);
+  }
+  EXPECT_EQ(soc(instance, a), lowest);
+  EXPECT_EQ(last, lowest);
+  EXPECT_LT(soc(instance, a), stat(a, "first_solution_soc"));
+}
+
 // LaCAM* alone: with rewiring and pruning the search ends (the stack empties)
 // on a small instance, so the anytime loop stops before its round limit, and
 // the plan is the cheapest of the search's graph: here the lower bound.
@@ -225,7 +249,8 @@ TEST(LacamAnytime, CommandLineFlags) {
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"--anytime-mode", "star"},           // without --anytime
         std::vector<std::string>{"--anytime", "--anytime-mode", "x"},  // unknown mode
-        std::vector<std::string>{"--anytime", "--solver", "pp"}}) {    // lacam only
+        std::vector<std::string>{"--anytime", "--solver", "pp"},       // lacam only
+        std::vector<std::string>{"--anytime", "--refine-anneal", "-1"}}) {  // negative
     std::vector<std::string> args = {"solve", "-m", map, "-i", scen, "-N", "40", "-o", result};
     args.insert(args.end(), bad.begin(), bad.end());
     EXPECT_EQ(run_cli(args).code, 2);

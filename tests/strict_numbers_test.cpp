@@ -170,6 +170,7 @@ TEST_F(StrictCli, LifelongGenTasksAndExportFlagsAreStrict) {
   expect_refused(lacam("--refine-weight", "nan"), "--refine-weight");
   expect_refused(lacam("--anytime-star-share", "0x1p-1"), "--anytime-star-share");
   expect_refused(lacam("--refine-cap-growth", "1e3"), "--refine-cap-growth");
+  expect_refused(lacam("--refine-anneal", "inf"), "--refine-anneal");
   const CliRun ok = run_cli(lifelong({"--steps", "5", "--step-time", "1e3", "--no-unstick=false"}));
   ASSERT_EQ(ok.code, 0) << ok.err;
   EXPECT_EQ(load_result(result, load_map(map)).keys.at("unstick"), "1");  // =false means what it says

@@ -81,6 +81,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->transform(strict_int(1, 1 << 20)),
        {"lacam"});
+  bind(app.add_option("--refine-anneal", f.params.lacam.refine_anneal,
+                      "lacam --anytime: mean of the random SoC increase an iteration may make (0: none)")
+           ->capture_default_str()
+           ->transform(strict_double(0.0, 1000.0)),
+       {"lacam"});
   bind(app.add_option("--refine-weight", f.params.lacam.refine_weight,
                       "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
            ->capture_default_str()

@@ -78,6 +78,10 @@ struct LacamParams {
   int refine_slack = -1;
   bool refine_wait_jumps = true;  // SIPP-like waits on the hold-time plateau (space_time_astar.hpp)
   double refine_weight = 3.0;  // weighted A* in refinement (1: plain A*; 3 ~ 5 > 2 > 1.5 > 1 measured)
+  // Threshold acceptance: an iteration may make SoC worse by a random amount,
+  // exponentially distributed with this mean (floored; 0: never worse). The
+  // best plan is kept aside, so a worse current plan is never returned.
+  double refine_anneal = 0.5;
   double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
   double refine_decay = 0.01;
 };

@@ -1,6 +1,7 @@
 #include "solvers/lacam/refiner.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/util/shuffle.hpp"
@@ -27,8 +28,9 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       max_expansions_(params.refine_max_expansions),
       slack_(params.refine_slack < 0 ? 1 << 20 : params.refine_slack),
       weight_(params.refine_weight),
-      cap_growth_(std::max(1, params.refine_cap_growth)),
       wait_jumps_(params.refine_wait_jumps),
+      cap_growth_(std::max(1, params.refine_cap_growth)),
+      anneal_(std::max(0.0, params.refine_anneal)),
       table_(*instance.model),
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
@@ -56,23 +58,34 @@ void Refiner::load(const std::vector<Config>& plan) {
     soc_ += costs_[i];
     commit(i, std::move(path));
   }
+  best_soc_ = soc_;
+  at_best_ = true;
+  best_paths_.clear();
   optimal_ = false;
 }
 
 std::vector<Config> Refiner::plan() const {
+  const std::vector<Path>& paths = at_best_ ? pool_.paths() : best_paths_;
   std::size_t length = 1;
-  for (const Path& p : pool_.paths()) length = std::max(length, p.size());
+  for (const Path& p : paths) length = std::max(length, p.size());
   std::vector<Config> out(length, Config(n_));
   for (int i = 0; i < n_; ++i) {
-    const Path& p = pool_.path(i);
+    const Path& p = paths[i];
     for (std::size_t t = 0; t < length; ++t) out[t][i] = p[std::min(t, p.size() - 1)];
   }
   return out;
 }
 
 // The most delayed agent (c_i - c*_i) that was not a seed since the last
-// reset; -1 when no agent is delayed.
+// reset; -1 when no agent is delayed. A seed delayed by thousands of steps
+// whose neighbourhood hit the expansion cap is taken again at once, while its
+// cap still grows: otherwise it waits for every other delayed agent's turn
+// (long iterations on such plans) before the bigger cap is tried.
 int Refiner::pick_delayed_agent() {
+  if (seed_ >= 0 && capped_[seed_] > 0 && capped_[seed_] <= kCapGrowthSteps &&
+      costs_[seed_] - distances_[seed_] >= kHugeDelay) {
+    return seed_;
+  }
   return pick_most_delayed([&](int a) { return costs_[a] - distances_[a]; }, tabu_);
 }
 
@@ -156,6 +169,24 @@ bool Refiner::replan(const std::vector<int>& order, long long old_soc, const Dea
   return true;
 }
 
+// How much SoC may grow in this iteration: floor of an exponential variate
+// with mean anneal_ (0 when off). Accepting an occasional small loss lets the
+// search cross the plateaus where every 2-agent move only keeps SoC.
+long long Refiner::allowed_increase() {
+  if (anneal_ <= 0) return 0;
+  const double u = (static_cast<double>(rng_() >> 11) + 0.5) * 0x1.0p-53;  // in (0, 1)
+  return static_cast<long long>(-anneal_ * std::log(u));
+}
+
+// Before the current plan gets worse than the best: keep the best aside (the
+// current paths, with the neighbourhood's old ones).
+void Refiner::keep_best(const std::vector<int>& agents, const std::vector<Path>& old_paths) {
+  if (!at_best_) return;
+  best_paths_ = pool_.paths();
+  for (std::size_t k = 0; k < agents.size(); ++k) best_paths_[agents[k]] = old_paths[k];
+  at_best_ = false;
+}
+
 bool Refiner::step(const Deadline& deadline) {
   const NeighborhoodKind kind = selector_.choose(rng_);
   const std::vector<int> agents = neighborhood(kind);
@@ -177,19 +208,25 @@ bool Refiner::step(const Deadline& deadline) {
   portable_shuffle(order, rng_);
   std::swap(*std::find(order.begin(), order.end(), seed_), order.front());
   hit_cap_ = false;
-  bool complete = replan(order, old_soc, deadline, new_soc);
+  const long long allow = allowed_increase();
+  bool complete = replan(order, old_soc + allow, deadline, new_soc);
   // A goal neighbourhood can hinge on the order: an agent whose goal lies
   // behind the seed's (a dead end, a corridor) must arrive first, or the
   // seed's goal-hold shuts it out. So a failed one is tried once reversed.
-  if (!(complete && new_soc <= old_soc) && kind == NeighborhoodKind::kGoal && order.size() > 1) {
+  if (!(complete && new_soc <= old_soc + allow) && kind == NeighborhoodKind::kGoal &&
+      order.size() > 1) {
     for (int a : agents) {
       if (pool_.has_path(a)) table_.remove_path(a, pool_.take_path(a));
     }
     std::reverse(order.begin(), order.end());
-    complete = replan(order, old_soc, deadline, new_soc);
+    complete = replan(order, old_soc + allow, deadline, new_soc);
   }
   capped_[seed_] = hit_cap_ ? capped_[seed_] + 1 : 0;
-  const bool accept = complete && new_soc <= old_soc;
+  const bool accept = complete && new_soc <= old_soc + allow;
+  if (accept && new_soc > old_soc) {
+    keep_best(agents, old_paths);
+    ++worsenings_;
+  }
   for (std::size_t k = 0; k < agents.size(); ++k) {
     const int a = agents[k];
     if (!accept) {
@@ -199,11 +236,17 @@ bool Refiner::step(const Deadline& deadline) {
     costs_[a] = path_cost(pool_.path(a));
   }
   if (accept) soc_ += new_soc - old_soc;
-  selector_.update(accept ? static_cast<double>(old_soc - new_soc) : 0.0,
+  selector_.update(accept ? static_cast<double>(std::max(0LL, old_soc - new_soc)) : 0.0,
                    static_cast<int>(agents.size()));
   ++iterations_;
   if (accept && new_soc < old_soc) ++improvements_;
-  return accept && new_soc < old_soc;
+  const bool better = soc_ < best_soc_;
+  if (soc_ <= best_soc_) {
+    best_soc_ = soc_;
+    at_best_ = true;
+    best_paths_.clear();
+  }
+  return better;
 }
 
 }  // namespace mawpf::lacam

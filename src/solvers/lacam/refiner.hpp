@@ -3,7 +3,9 @@
 // lacam3's refiner, with the MAWPF space-time A*): destroy the paths of a
 // neighbourhood of agents, replan them one by one in a random order against
 // everyone else's fixed paths (hard constraints, reservation table), keep the
-// new paths when every agent found one and SoC did not grow, else restore.
+// new paths when every agent found one and SoC did not grow by more than a
+// small random allowance (LacamParams::refine_anneal), else restore; the best
+// plan is kept aside while the current one is worse.
 // The replanning A* is weighted (LacamParams::refine_weight): an improvement
 // needs any path within the cost left, not a proof of optimality.
 //
@@ -35,16 +37,18 @@ class Refiner {
 
   // Makes `plan` (a solution, Q_0..Q_k) the current one.
   void load(const std::vector<Config>& plan);
-  // One destroy-and-replan iteration; true when SoC went down.
+  // One destroy-and-replan iteration; true when the best SoC went down.
   bool step(const Deadline& deadline);
   // No agent is delayed: SoC equals the lower bound, nothing left to refine.
   bool optimal() const { return optimal_; }
-  long long soc() const { return soc_; }
-  // The current solution as Q_0..Q_k (agents that arrived early wait at their goals).
+  // The best SoC so far (the current plan may be worse: refine_anneal).
+  long long soc() const { return best_soc_; }
+  // The best solution as Q_0..Q_k (agents that arrived early wait at their goals).
   std::vector<Config> plan() const;
 
   long long iterations() const { return iterations_; }
   long long improvements() const { return improvements_; }
+  long long worsenings() const { return worsenings_; }  // accepted, SoC grew
   std::int64_t expansions() const { return expansions_; }
   std::string weights() const { return selector_.describe(); }
 
@@ -53,9 +57,15 @@ class Refiner {
   int pick_delayed_agent();
   std::vector<int> late_crossers(int seed);
   static constexpr int kMaxGoalNeighborhood = 8;
+  // pick_delayed_agent: a delay from which a capped seed is retried at once,
+  // and the retries (4x the cap each: 4, 16, 64 times, up to refine_cap_growth).
+  static constexpr int kHugeDelay = 1000;
+  static constexpr int kCapGrowthSteps = 3;
   void commit(int agent, Path path);
   bool replan(const std::vector<int>& order, long long old_soc, const Deadline& deadline,
               long long& new_soc);
+  long long allowed_increase();
+  void keep_best(const std::vector<int>& agents, const std::vector<Path>& old_paths);
 
   const Instance& instance_;
   DistanceTables& tables_;
@@ -66,6 +76,7 @@ class Refiner {
   const double weight_;
   const bool wait_jumps_;
   const std::int64_t cap_growth_;
+  const double anneal_;
 
   ReservationTable table_;
   PathPool pool_;
@@ -78,9 +89,12 @@ class Refiner {
   std::vector<int> capped_;     // per agent: its neighbourhoods that hit the cap in a row
   bool hit_cap_ = false;        // a search of the current iteration hit the cap
   int seed_ = -1;  // the delayed agent of the current neighbourhood
-  long long soc_ = 0;
+  long long soc_ = 0;       // the current plan's
+  long long best_soc_ = 0;  // the best plan's: the current one when at_best_
+  bool at_best_ = true;
+  std::vector<Path> best_paths_;  // the best plan when !at_best_
   bool optimal_ = false;
-  long long iterations_ = 0, improvements_ = 0;
+  long long iterations_ = 0, improvements_ = 0, worsenings_ = 0;
   std::int64_t expansions_ = 0;
 };
 
