@@ -1,6 +1,7 @@
 #pragma once
 // Per-solver parameters. Each default is written here once; the CLI binds its
 // flags to these fields and prints these values as its defaults.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -39,6 +40,9 @@ struct PibtParams {
   // rarely binds: on random-64-64-20 with 200 agents 87% of all calls come
   // from subtrees of at most 1000 calls. Not a CLI flag.
   long long subtree_budget = 1000;
+  // Budget of the cache of candidate paths per start state (HorizonPaths);
+  // the oldest entries are dropped beyond it.
+  int candidate_cache_mb = 512;
   // A rolling-horizon PIBT run gives up (failed) after this many committed
   // steps. Not a CLI flag.
   long long max_steps = 100000;
@@ -113,7 +117,19 @@ struct Lns2Params {
   double decay_factor = 0.01;     // w <- (1 - decay) * w after an iteration without gain
 };
 
+// The distance tables every solver shares (solver_setup.hpp).
+struct TableParams {
+  // Exact radius R of the goal tables (DistanceTable): 0 = exact tables
+  // (2 bytes per state of the state graph per agent); R > 0 = exact up to R
+  // steps from the goal, an estimate beyond (the scalable heuristic of large
+  // fleets); -1 = auto: R = auto_radius once agents x states exceed auto_work.
+  int exact_radius = -1;
+  int auto_radius = 32;
+  std::size_t auto_work = std::size_t{1} << 29;
+};
+
 struct SolverParams {
+  TableParams tables;
   PpParams pp;
   PibtParams pibt;
   LacamParams lacam;
