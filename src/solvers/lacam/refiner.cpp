@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "mawpf/search/space_time_astar.hpp"
-#include "mawpf/util/shuffle.hpp"
 #include "mawpf/solvers/solver.hpp"
+#include "mawpf/util/shuffle.hpp"
 
 namespace mawpf::lacam {
 namespace {

@@ -88,9 +88,9 @@ class Refiner {
   std::vector<char> tabu_;      // agents already used as seeds since the last reset
   std::vector<int> capped_;     // per agent: its neighbourhoods that hit the cap in a row
   bool hit_cap_ = false;        // a search of the current iteration hit the cap
-  int seed_ = -1;  // the delayed agent of the current neighbourhood
-  long long soc_ = 0;       // the current plan's
-  long long best_soc_ = 0;  // the best plan's: the current one when at_best_
+  int seed_ = -1;               // the delayed agent of the current neighbourhood
+  long long soc_ = 0;           // the current plan's
+  long long best_soc_ = 0;      // the best plan's: the current one when at_best_
   bool at_best_ = true;
   std::vector<Path> best_paths_;  // the best plan when !at_best_
   bool optimal_ = false;
