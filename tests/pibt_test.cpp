@@ -96,6 +96,41 @@ TEST(PibtHorizonPaths, CandidatesAreLegalAndPrunedByEnds) {
   }
 }
 
+// Starts whose windows look the same share one enumeration, placed at each
+// start: the same candidates shifted by the cell offset, all of them legal.
+TEST(PibtHorizonPaths, StartsWithTheSameWindowShareOneSet) {
+  std::string rows;
+  for (int y = 0; y < 40; ++y) rows += std::string(60, '.') + (y + 1 < 40 ? "\n" : "");
+  auto grid = inline_map(rows);
+  MotionModel m(*grid, model());
+  HorizonPaths paths(m, 4, true);
+  const AgentState a = at(*grid, 20, 20, 0, 1), b = at(*grid, 35, 18, 0, 1);  // interior cells
+  const CandidateView va = paths.get(a);
+  EXPECT_EQ(paths.enumerations(), 1);
+  const CandidateView vb = paths.get(b);
+  EXPECT_EQ(paths.enumerations(), 1);  // shared
+  ASSERT_EQ(va.size(), vb.size());
+  std::vector<AgentState> pa(4), pb(4);
+  const int shift = b.cell - a.cell;
+  for (std::size_t k = 0; k < va.size(); ++k) {
+    va.path(k, pa);
+    vb.path(k, pb);
+    AgentState prev = b;
+    for (int t = 0; t < 4; ++t) {
+      EXPECT_EQ(pb[t].cell, pa[t].cell + shift);
+      EXPECT_EQ(pb[t].heading, pa[t].heading);
+      EXPECT_EQ(pb[t].speed, pa[t].speed);
+      const auto succ = m.successors(prev);
+      ASSERT_NE(std::find(succ.begin(), succ.end(), pb[t]), succ.end());
+      prev = pb[t];
+    }
+    EXPECT_EQ(vb.last_index(k), m.index(pb.back()));
+  }
+  // A start next to the border sees another window: its own enumeration.
+  paths.get(at(*grid, 1, 20, 0, 1));
+  EXPECT_EQ(paths.enumerations(), 2);
+}
+
 TEST(PibtHorizonPaths, StopPathIsPaddedWithStays) {
   auto grid = inline_map("......");
   MotionModel m(*grid, model());
