@@ -10,17 +10,10 @@ line per map (and label). A run counts as solved only when its plan was validate
 plan is reported as such. Needs Debian's python3-matplotlib for --out.
 """
 import argparse
-import json
 import statistics
 from collections import defaultdict
 
-
-def load(paths):
-    rows = []
-    for path in paths:
-        with open(path) as f:
-            rows += [json.loads(line) for line in f if line.strip()]
-    return rows
+from anytime_figure import load  # bench.py JSONL rows, one per run
 
 
 def median(values):
