@@ -115,6 +115,16 @@ Keys lifelong_keys(const LifelongFlags& f, const lifelong::LifelongResult& r) {
           {"max_step_cpu_ms", format_number(cpu_max)},
           {"step_time", format_number(f.params.step_time_ms)},
           {"horizon", n(f.params.pibt.horizon)},
+          {"subtree_budget", n(f.params.pibt.subtree_budget)},
+          {"step_calls", n(f.params.step_calls)},
+          {"planner", f.planner},
+          {"window", n(f.params.window)},
+          {"window_nodes", n(f.params.window_nodes)},
+          {"commit", n(f.params.commit)},
+          {"window_searches", n(r.window_searches)},
+          {"window_goals", n(r.window_goals)},
+          {"window_calls", n(r.window_calls)},
+          {"pibt_calls", n(r.pibt_calls)},
           {"exact_radius", n(r.exact_radius)},
           {"stuck_window", n(f.params.stuck_window)},
           {"stuck_events", n(r.stuck_events)},
@@ -166,6 +176,10 @@ void check_lifelong_flags(const LifelongFlags& f) {
   if (f.params.steps < 1) throw UsageError("--steps must be at least 1");
   if (!(f.params.step_time_ms > 0)) throw UsageError("--step-time must be positive");
   if (f.params.stuck_window < 1) throw UsageError("--stuck-window must be at least 1");
+  if (f.planner != "pibt" && f.planner != "lacam") throw UsageError("--planner must be pibt or lacam");
+  if (f.params.commit < 1 || f.params.commit > f.params.window) {
+    throw UsageError("--commit must be between 1 and --window");
+  }
 }
 
 LifelongRun run_lifelong_on(const Instance& instance, const TaskList& tasks, const LifelongFlags& f,
@@ -220,6 +234,19 @@ void add_lifelong_setup_flags(CLI::App& app, LifelongFlags& f) {
   app.add_option("--step-time", p.step_time_ms, "planning budget per step in milliseconds")
       ->capture_default_str()
       ->transform(strict_positive("milliseconds"));
+  app.add_option("--planner", f.planner,
+                 "planner of a step: pibt (one PIBT call per step) | lacam (windowed LaCAM search, --window)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"pibt", "lacam"}));
+  app.add_option("--window", p.window, "windowed LaCAM: steps W each search plans ahead")
+      ->capture_default_str()
+      ->transform(strict_int(1, 64));
+  app.add_option("--window-nodes", p.window_nodes, "windowed LaCAM: generator calls per search (its budget)")
+      ->capture_default_str()
+      ->transform(strict_int(1, 1 << 20));
+  app.add_option("--commit", p.commit, "windowed LaCAM: steps of each search's path committed (1..W)")
+      ->capture_default_str()
+      ->transform(strict_int(1, 64));
   app.add_option("--horizon", p.pibt.horizon, "horizon L of PIBT for MAWPF")
       ->capture_default_str()
       ->transform(strict_int(1, 32));
@@ -237,6 +264,14 @@ void add_lifelong_setup_flags(CLI::App& app, LifelongFlags& f) {
   app.add_option("--max-fallback", p.max_fallback, "steps in a row taken from the last plan when over budget")
       ->capture_default_str()
       ->transform(strict_int(0, 31));
+  app.add_option("--subtree-budget", p.pibt.subtree_budget,
+                 "nested PIBT calls allowed below one top-level call of a step (priority inheritance)")
+      ->capture_default_str()
+      ->transform(strict_int(1, 1 << 30));
+  app.add_option("--step-calls", p.step_calls,
+                 "nested PIBT calls (priority inheritance) allowed in one step, all agents together (0: no limit)")
+      ->capture_default_str()
+      ->transform(strict_int(0, 1 << 30));
   app.add_option("--stuck-window", p.stuck_window, "steps without progress that make an agent stuck")
       ->capture_default_str()
       ->transform(strict_int(1, 1 << 30));

@@ -28,9 +28,11 @@ struct LifelongFlags {
   FileFlags files;
   lifelong::LifelongParams params;  // its `unstick` is set from no_unstick by planner_params()
   bool no_unstick = false;          // a plain bool flag, so that --no-unstick=false means what it says
+  std::string planner = "pibt";     // --planner pibt | lacam
   lifelong::LifelongParams planner_params() const {
     lifelong::LifelongParams p = params;
     p.unstick = !no_unstick;
+    p.planner = planner == "lacam" ? lifelong::LifelongPlanner::kLacam : lifelong::LifelongPlanner::kPibt;
     return p;
   }
 };

@@ -19,7 +19,15 @@ inline constexpr int kAutoRadius = 64;
 // table work of a step grows with both (tasks finish at a rate ~ agents).
 inline constexpr std::size_t kAutoRadiusWork = std::size_t{1} << 29;
 
+// The planner of a step: rolling-horizon PIBT (one generator call per step)
+// or windowed LaCAM (a depth-limited LaCAM search; windowed_lacam.hpp).
+enum class LifelongPlanner : std::uint8_t { kPibt, kLacam };
+
 struct LifelongParams {
+  LifelongPlanner planner = LifelongPlanner::kPibt;
+  int window = 4;               // windowed LaCAM: W, steps the search plans ahead
+  long long window_nodes = 32;  // windowed LaCAM: generator calls per search (its budget)
+  int commit = 1;               // windowed LaCAM: steps of each search's path committed (1..W)
   int steps = 1000;             // T
   double step_time_ms = 1000;   // planning budget of one step (wall clock)
   int prefetch = 64;            // upcoming tasks whose tables a worker thread builds ahead (0: no worker)
@@ -30,6 +38,10 @@ struct LifelongParams {
   int exact_radius = -1;
   int stuck_window = 100;       // W: steps without a new best distance that make an agent stuck
   bool unstick = true;          // priority boost for stuck agents (docs/decisions.md)
+  // Nested PIBT calls (priority inheritance) allowed in one step, all
+  // top-level calls together (0: only PIBT's per-subtree budget);
+  // docs/decisions.md ("Step call budget").
+  long long step_calls = 100000;
   int max_fallback = 1;         // steps in a row taken from the last plan when a step runs out of budget
   PibtParams pibt;
 };
@@ -55,6 +67,10 @@ struct LifelongResult {
   long long fallback_steps = 0;   // steps taken from the previous plan (generator failed or ran out of time)
   long long stop_steps = 0;       // ... no fallback left: every agent braked (checked collision-free)
   long long overrun_steps = 0;    // ... braking not free either: re-planned without a budget
+  long long window_searches = 0;  // windowed LaCAM searches run
+  long long window_goals = 0;     // ... that met the goal test (W steps, h below the start's)
+  long long window_calls = 0;     // ... generator calls in them
+  long long pibt_calls = 0;       // PIBT(i) calls (top-level and inherited) of the whole run
   long long unreachable_tasks = 0;  // tasks outside the agent's component (agent parks)
   long long tables_requested = 0, tables_ready = 0, tables_built_ahead = 0, tables_evicted = 0, tables_reused = 0,
             tables_waited = 0;

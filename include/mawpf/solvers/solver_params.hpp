@@ -39,6 +39,11 @@ struct PibtParams {
   // rarely binds: on random-64-64-20 with 200 agents 87% of all calls come
   // from subtrees of at most 1000 calls. Not a CLI flag.
   long long subtree_budget = 1000;
+  // Nested PIBT calls allowed in one whole generation (all top-level calls
+  // together; each top-level call gets min(subtree_budget, what is left)); 0:
+  // no limit. Deterministic, unlike a time budget. The lifelong planner sets
+  // it from LifelongParams::step_calls (docs/decisions.md).
+  long long step_call_budget = 0;
   // A rolling-horizon PIBT run gives up (failed) after this many committed
   // steps. Not a CLI flag.
   long long max_steps = 100000;

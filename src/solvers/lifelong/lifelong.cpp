@@ -13,6 +13,7 @@
 #include "mawpf/util/shuffle.hpp"
 #include "solvers/lifelong/goal_tables.hpp"
 #include "solvers/lifelong/task_assignment.hpp"
+#include "solvers/lifelong/windowed_lacam.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
 
 namespace mawpf::lifelong {
@@ -61,6 +62,7 @@ class Planner {
                 params.prefetch > 0, resolve_radius(params.exact_radius, *instance_.model, n_)),
         assign_(n_, tasks),
         generator_(instance_, dist_, params.pibt, seed),
+        window_(instance_, dist_, generator_, params.window, params.window_nodes, seed),
         rng_(seed ^ 0x5bd1e995ULL),
         priority_(n_, 0.0),
         best_(n_, 0),
@@ -73,7 +75,8 @@ class Planner {
   void arrivals(const Config& q);
   void watch_progress(const Config& q);
   bool plan_step(const Config& from, const Deadline& deadline, Config& next);
-  void keep_as_fallback();
+  void keep_as_fallback(std::size_t planned);
+  bool search(const Config& from, const Deadline& deadline, Config& next);
   std::vector<int> order() const;
 
   LifelongParams params_;
@@ -83,12 +86,15 @@ class Planner {
   GoalTables tables_;
   TaskAssignment assign_;
   pibt::Generator generator_;
+  WindowedLacam window_;
   std::mt19937_64 rng_;  // the retry orders
   std::vector<double> priority_;
   std::vector<int> best_;   // best distance to the current goal since it was assigned
   std::vector<int> since_;  // steps since best_ last improved
   std::vector<Config> out_, fallback_;
   std::size_t fallback_next_ = 0;
+  std::size_t planned_end_ = 0;   // fallback_[fallback_next_, planned_end_) are committed plan steps (--commit)
+  std::size_t fallback_end_ = 0;  // ... and up to here fallbacks
   LifelongResult result_;
 };
 
@@ -153,14 +159,26 @@ std::vector<int> Planner::order() const {
 // budget, the next configuration of the last successful plan (collision-free
 // as a chain from where it was planned); when none is left, a plan without a
 // budget (counted as an overrun).
-bool Planner::plan_step(const Config& from, const Deadline& deadline, Config& next) {
-  const std::vector<int> agents = order();
-  if (generator_.generate(from, agents, {}, out_, deadline)) {
+bool Planner::search(const Config& from, const Deadline& deadline, Config& next) {
+  if (params_.planner == LifelongPlanner::kLacam) {
+    if (!window_.plan(from, priority_, deadline, out_)) return false;
     next = out_[0];
-    keep_as_fallback();
+    keep_as_fallback(static_cast<std::size_t>(std::max(params_.commit, 1)));
     return true;
   }
-  if (fallback_next_ < fallback_.size()) {
+  if (!generator_.generate(from, order(), {}, out_, deadline)) return false;
+  next = out_[0];
+  keep_as_fallback(1);
+  return true;
+}
+
+bool Planner::plan_step(const Config& from, const Deadline& deadline, Config& next) {
+  if (fallback_next_ < planned_end_) {
+    next = fallback_[fallback_next_++];
+    return true;
+  }
+  if (search(from, deadline, next)) return true;
+  if (fallback_next_ < fallback_end_) {
     next = fallback_[fallback_next_++];
     ++result_.fallback_steps;
     return true;
@@ -178,26 +196,27 @@ bool Planner::plan_step(const Config& from, const Deadline& deadline, Config& ne
   // (a failure means some agent found no free path under the reservations of
   // those before it, which another order can avoid).
   ++result_.overrun_steps;
-  std::vector<int> shuffled = agents;
+  std::vector<int> shuffled = order();
   for (int attempt = 0; attempt <= kShuffledRetries; ++attempt) {
     if (attempt > 0) portable_shuffle(shuffled, rng_);
     if (!generator_.generate(from, shuffled, {}, out_, Deadline())) continue;
     next = out_[0];
-    keep_as_fallback();
+    keep_as_fallback(1);
     return true;
   }
   return false;
 }
 
-// The plan just made becomes the fallback chain. Only its first
-// `max_fallback` configurations after Q_1 are ever used: from deeper in the
-// chain the agents' stop paths collide more and more often, and from the
+// The plan just made becomes the fallback chain: its first `planned`
+// configurations are committed in turn (windowed LaCAM's --commit; PIBT: 1),
+// then at most `max_fallback` more are used when a step fails. From deeper in
+// the chain the agents' stop paths collide more and more often, and from the
 // chain's end a generator run (with any priority order) failed in most tests.
-void Planner::keep_as_fallback() {
+void Planner::keep_as_fallback(std::size_t planned) {
   fallback_.swap(out_);
   fallback_next_ = 1;
-  const std::size_t keep = static_cast<std::size_t>(std::max(params_.max_fallback, 0)) + 1;
-  if (fallback_.size() > keep) fallback_.resize(keep);
+  planned_end_ = std::min(planned, fallback_.size());
+  fallback_end_ = std::min(fallback_.size(), planned_end_ + static_cast<std::size_t>(std::max(params_.max_fallback, 0)));
 }
 
 LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step) {
@@ -241,6 +260,10 @@ LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step)
   result_.tables_reused = s.reused;
   result_.tables_waited = s.waited;
   result_.exact_radius = tables_.exact_radius();
+  result_.window_searches = window_.stats().searches;
+  result_.window_goals = window_.stats().goals;
+  result_.window_calls = window_.stats().generator_calls;
+  result_.pibt_calls = generator_.stats().pibt_calls;
   result_.tables_peak_bytes = s.peak_bytes;
   return std::move(result_);
 }
@@ -249,7 +272,9 @@ LifelongResult Planner::run(const std::function<void(const StepInfo&)>& on_step)
 
 LifelongResult run(const Instance& instance, const std::vector<int>& tasks, const LifelongParams& params,
                    std::uint64_t seed, const std::function<void(const StepInfo&)>& on_step) {
-  Planner planner(instance, tasks, params, seed);
+  LifelongParams p = params;
+  p.pibt.step_call_budget = params.step_calls;
+  Planner planner(instance, tasks, p, seed);
   return planner.run(on_step);
 }
 

@@ -100,13 +100,17 @@ bool Generator::generate(const Config& from, std::span<const int> order,
   deadline_ = &deadline;
   setup(from, constraints);
   bool ok = true;
+  // Nested calls left for the whole generation (step_call_budget; -1: no limit).
+  long long step_left = params_.step_call_budget > 0 ? params_.step_call_budget : -1;
   for (const int i : order) {
     if (planned_[i]) continue;
-    subtree_budget_ = params_.subtree_budget;
+    subtree_budget_ = step_left < 0 ? params_.subtree_budget : std::min(params_.subtree_budget, step_left);
+    const long long given = subtree_budget_;
     if (!plan(i)) {
       ok = false;
       break;
     }
+    if (step_left >= 0) step_left -= given - std::max(subtree_budget_, 0LL);
   }
   if (ok) {
     out.resize(horizon_);
