@@ -20,7 +20,8 @@ import tomllib
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 KEYS = ["steps", "tasks_finished", "throughput", "agents_never_finished", "mean_step_ms", "max_step_ms", "mean_step_cpu_ms", "max_step_cpu_ms", "stop_steps", "tables_reused",
         "stuck_events", "fallback_steps", "overrun_steps", "unreachable_tasks", "tables_requested",
-        "tables_ready", "tables_waited", "tables_built_ahead", "exact_radius", "tables_evicted", "tables_peak_mb", "comp_time", "solved"]
+        "tables_ready", "tables_waited", "tables_built_ahead", "exact_radius", "tables_evicted", "tables_peak_mb", "comp_time", "solved",
+        "pibt_calls", "window_searches", "window_goals", "window_calls", "step_calls"]
 
 
 def expand(suite, only):
@@ -37,7 +38,14 @@ def expand(suite, only):
 
 
 def run_id(r):
-    return f"{r['map']}/N{r['agents']}/v{r['vmax']}t{r['trot']}{r['follower']}/s{r['seed']}/{' '.join(r['options'])}"
+    # runs of 1,000 steps keep the ids of the first sweeps; other lengths say theirs
+    steps = "" if r["steps"] == 1000 else f"/T{r['steps']}"
+    return f"{r['map']}/N{r['agents']}/v{r['vmax']}t{r['trot']}{r['follower']}/s{r['seed']}{steps}/{' '.join(r['options'])}"
+
+
+def git_commit():
+    out = sh(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"])
+    return out.stdout.strip() if out.returncode == 0 else "?"
 
 
 def sh(cmd, **kw):
@@ -72,7 +80,7 @@ def one_run(r, args, work):
     load_before = os.getloadavg()[0]
     proc = sh(["/usr/bin/time", "-v"] + cmd + r["options"])
     # the machine's load next to every timing (shared 2-core machine)
-    row = dict(r, id=run_id(r), exit=proc.returncode, load1_before=load_before, load1_after=os.getloadavg()[0])
+    row = dict(r, id=run_id(r), commit=args.commit, exit=proc.returncode, load1_before=load_before, load1_after=os.getloadavg()[0])
     wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", proc.stderr)
     if wall:
         h, m, sec = wall.groups()
@@ -103,6 +111,7 @@ def cmd_run(args):
     work = os.path.join(os.path.dirname(os.path.abspath(args.output)), "lifelong-work")
     os.makedirs(work, exist_ok=True)
     runs = [r for r in expand(suite, args.only) if run_id(r) not in done]
+    args.commit = git_commit()
     for k, r in enumerate(runs):
         row = one_run(r, args, work)
         with open(args.output, "a") as f:
@@ -122,8 +131,8 @@ def cmd_report(args):
     for path in args.results:
         with open(path) as f:
             rows += [json.loads(line) for line in f if line.strip()]
-    # one row per run id: a later file replaces an earlier one's run
-    rows = list({r["id"]: r for r in rows}.values())
+    # one row per run id and length: a later file replaces an earlier one's run
+    rows = list({(r["id"], r["steps"]): r for r in rows}.values())
     groups = {}
     for r in rows:
         key = (r["map"], r["vmax"], r["trot"], r["follower"], r["agents"], r["steps"], " ".join(r["options"]) or "-")
@@ -160,8 +169,13 @@ def plot(groups, path):
     import matplotlib.pyplot as plt
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     for m in sorted({k[0] for k in groups}):
+        # per agent count the longest runs (random-64-64-20 at 500+ agents: 1,000 steps replace 200)
+        longest = {}
+        for k in groups:
+            if k[0] == m and k[1:4] == (2, 2, "forbid") and k[6] == "-":
+                longest[k[4]] = max(longest.get(k[4], 0), k[5])
         pts = sorted((k[4], [r["throughput"] for r in g if r.get("solved") == 1]) for k, g in groups.items()
-                     if k[0] == m and k[1:4] == (2, 2, "forbid") and k[6] == "-")
+                     if k[0] == m and k[1:4] == (2, 2, "forbid") and k[6] == "-" and k[5] == longest[k[4]])
         pts = [(n, tp) for n, tp in pts if tp]
         if not pts:
             continue
