@@ -43,6 +43,11 @@ struct PibtParams {
   // Budget of the cache of candidate paths per start state (HorizonPaths);
   // the oldest entries are dropped beyond it.
   int candidate_cache_mb = 512;
+  // Nested PIBT calls allowed in one whole generation (all top-level calls
+  // together; each top-level call gets min(subtree_budget, what is left)); 0:
+  // no limit. Deterministic, unlike a time budget. The lifelong planner sets
+  // it from LifelongParams::step_calls (docs/decisions.md).
+  long long step_call_budget = 0;
   // A rolling-horizon PIBT run gives up (failed) after this many committed
   // steps. Not a CLI flag.
   long long max_steps = 100000;
