@@ -50,7 +50,8 @@ def test_same_plan_and_file_as_the_cli(maps, scen_dir, tmp_path, binary, solver)
     py_out = tmp_path / "py.txt"
     res.write(py_out)
 
-    timing = ("comp_time=", "collisions_over_time=", "first_solution_ms=", "read_time=")
+    timing = ("comp_time=", "collisions_over_time=", "first_solution_ms=", "read_time=", "tables_ms=",
+              "start_distances_ms=")
 
     def keyed(path):
         # Every line but the timings is the same.

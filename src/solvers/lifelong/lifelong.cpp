@@ -40,8 +40,7 @@ double tie_breaker(int d) { return static_cast<double>(std::min(d, 0xFFFE)) / 65
 // stuck agents), while exact tables at 1,000 agents on the warehouse took
 // 38 ms of CPU per step against 21 ms.
 int resolve_radius(int requested, const MotionModel& model, int agents) {
-  if (requested >= 0) return requested;
-  return model.num_states() * static_cast<std::size_t>(agents) > kAutoRadiusWork ? kAutoRadius : 0;
+  return resolve_exact_radius(requested, model, agents, kAutoRadiusWork, kAutoRadius);
 }
 
 Instance planning_instance(const Instance& instance) {
