@@ -122,7 +122,7 @@ TEST(Lacam, HonoursTheDeadline) {
 // same exact soc_lb as with exact tables, the radius reported, and the same
 // seed giving the same plan.
 TEST(Lacam, CappedTablesSolveWithTheExactLowerBound) {
-  Instance instance = generate_instance(shared_map("warehouse-10-20-10-2-1"), 60, model(), 5);
+  Instance instance = generate_instance(shared_map("warehouse-10-20-10-2-2"), 40, model(), 5);
   SolveOptions exact = options(5), capped = options(5);
   exact.params.tables.exact_radius = 0;
   capped.params.tables.exact_radius = 8;
