@@ -62,6 +62,15 @@ set_target_properties(mawpf_lib PROPERTIES OUTPUT_NAME mawpf)
 add_executable(mawpf apps/main.cpp)
 target_link_libraries(mawpf PRIVATE mawpf_lib)
 
+# The benchmark maps the tests read: ../shared/maps beside the checkout, or the folder
+# in MAWPF_MAPS at configure time (git worktrees elsewhere), or -DMAWPF_TEST_MAPS=DIR.
+if(DEFINED ENV{MAWPF_MAPS})
+  set(MAWPF_TEST_MAPS_DEFAULT "$ENV{MAWPF_MAPS}")
+else()
+  set(MAWPF_TEST_MAPS_DEFAULT "${CMAKE_SOURCE_DIR}/../shared/maps")
+endif()
+set(MAWPF_TEST_MAPS "${MAWPF_TEST_MAPS_DEFAULT}" CACHE PATH "benchmark maps folder for the tests")
+
 if(MAWPF_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -71,12 +80,12 @@ if(MAWPF_BUILD_TESTS)
   target_link_libraries(mawpf_tests PRIVATE mawpf_lib GTest::gtest GTest::gtest_main)
   target_include_directories(mawpf_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_compile_definitions(mawpf_tests PRIVATE
-    MAWPF_MAPS_DIR="${CMAKE_SOURCE_DIR}/../shared/maps"
+    MAWPF_MAPS_DIR="${MAWPF_TEST_MAPS}"
     MAWPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     MAWPF_BINARY="$<TARGET_FILE:mawpf>")
   add_dependencies(mawpf_tests mawpf)
   gtest_discover_tests(mawpf_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "MAWPF_MAPS=${CMAKE_SOURCE_DIR}/../shared/maps")
+    PROPERTIES ENVIRONMENT "MAWPF_MAPS=${MAWPF_TEST_MAPS}")
   # Under ASan the harness's default address-space cap (RLIMIT_AS) would kill every solve at
   # startup (the shadow memory is reserved address space): the sanitized runs go uncapped.
   set(MAWPF_HARNESS_ARGS --mawpf $<TARGET_FILE:mawpf>)
@@ -94,7 +103,7 @@ if(MAWPF_BUILD_TESTS)
     add_test(NAME viewer_browser
       COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viewer/run.sh $<TARGET_FILE:mawpf> ${CMAKE_BINARY_DIR}/viewer-test)
     set_tests_properties(viewer_browser PROPERTIES TIMEOUT 600
-      ENVIRONMENT "MAWPF_MAPS=${CMAKE_SOURCE_DIR}/../shared/maps")
+      ENVIRONMENT "MAWPF_MAPS=${MAWPF_TEST_MAPS}")
   else()
     message(WARNING "node, npm or /usr/bin/chromium missing: the viewer's browser test is not registered")
   endif()

@@ -36,5 +36,5 @@ if(MAWPF_BUILD_TESTS)
   add_test(NAME python_module
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MAWPF_MAPS=${CMAKE_SOURCE_DIR}/../shared/maps;MAWPF_BINARY=$<TARGET_FILE:mawpf>")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MAWPF_MAPS=${MAWPF_TEST_MAPS};MAWPF_BINARY=$<TARGET_FILE:mawpf>")
 endif()
