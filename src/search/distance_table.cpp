@@ -38,7 +38,7 @@ void cell_bfs(const MotionModel& model, int goal, std::vector<std::uint16_t>& di
 DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal, int exact_radius)
     : model_(&model), goal_(goal) {
   allocate(exact_radius);
-  start_capped(goal.cell, exact_radius);
+  start_search(goal.cell);
   const std::uint32_t g = model.index(goal);
   *slot(g) = 1;
   frontier_.push_back(g);
@@ -108,9 +108,8 @@ void DistanceTable::reset(AtRestIn goal) {
   start(goal);
 }
 
-void DistanceTable::start_capped(int goal_cell, int exact_radius) {
+void DistanceTable::start_search(int goal_cell) {
   frontier_.clear();
-  radius_ = std::max(exact_radius, 0);
   capped_ = false;
   place_window(goal_cell);
   if (radius_ > 0) cell_bfs(*model_, goal_cell, cell_dist_, frontier_);
@@ -118,7 +117,7 @@ void DistanceTable::start_capped(int goal_cell, int exact_radius) {
 
 void DistanceTable::start(AtRestIn goal) {
   goal_ = AgentState{goal.cell, 0, 0};
-  start_capped(goal.cell, goal.exact_radius);
+  start_search(goal.cell);
   for (int h = 0; h < model_->num_headings(); ++h) {
     const std::uint32_t g = model_->index(AgentState{goal.cell, static_cast<std::uint8_t>(h), 0});
     *slot(g) = 1;  // distance 0
@@ -149,7 +148,7 @@ void DistanceTable::expand_one() {
       from_cell -= p.move * model_->delta(p.direction);
     }
     const std::uint32_t prev = static_cast<std::uint32_t>(model_->passable_index(from_cell)) * per_cell + p.local;
-    std::uint16_t& label = windowed_ ? *slot(prev) : label_[prev];
+    std::uint16_t& label = *slot(prev);
     if (label != 0) continue;
     label = next_label;
     frontier_.push_back(prev);

@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <atomic>
 
-#include "search/flat_hash_map.hpp"
 #include "search/index_threads.hpp"
 
 namespace mawpf {
-
-namespace {
-constexpr std::uint16_t kFar = 0xFFFF;
-}  // namespace
 
 ExactDistanceSearch::ExactDistanceSearch(const MotionModel& model)
     : model_(&model), bound_(model), g_plus_one_(model.num_states(), 0) {}
@@ -27,7 +22,7 @@ std::optional<int> ExactDistanceSearch::run(std::span<const std::uint16_t> cell_
   const MotionModel& model = *model_;
   auto h_of = [&](const AgentState& s) {
     const std::uint16_t d = cell_distance[model.passable_index(s.cell)];
-    return d == kFar ? -1 : bound_(s, d, goal);
+    return d == DistanceTable::kUnreachable ? -1 : bound_(s, d, goal);
   };
   clear();
   const int f0 = h_of(start);
@@ -93,20 +88,14 @@ std::optional<std::vector<int>> exact_start_distances(const Instance& instance, 
   }
   if (searched.empty()) return distances;
   std::atomic<bool> timed_out{false};
-  std::atomic<int> next{0};
-  const int n_searched = static_cast<int>(searched.size());
   // One search (and its state-sized scratch) per thread, reused agent after agent.
-  for_each_index_on_threads(
-      std::min(std::max(threads, 1), n_searched), threads,
-      [&](int) {
-        ExactDistanceSearch search(*instance.model);
-        for (int k = next++; k < n_searched && !timed_out && !deadline.expired(); k = next++) {
-          const int i = searched[k];
-          const auto d = search.run(tables.agent(i).cell_distances(), instance.starts[i], instance.goals[i],
-                                    deadline);
-          if (!d) timed_out = true;
-          distances[i] = !d || *d < 0 ? DistanceTable::kUnreachable : *d;
-        }
+  for_each_index_with_state(
+      static_cast<int>(searched.size()), threads, [&] { return ExactDistanceSearch(*instance.model); },
+      [&](ExactDistanceSearch& search, int k) {
+        const int i = searched[k];
+        const auto d = search.run(tables.agent(i).cell_distances(), instance.starts[i], instance.goals[i], deadline);
+        if (!d) timed_out = true;
+        distances[i] = !d || *d < 0 ? DistanceTable::kUnreachable : *d;
       },
       [&] { return !timed_out && !deadline.expired(); });
   if (timed_out || deadline.expired()) return std::nullopt;

@@ -68,23 +68,21 @@ int KinematicBound::min_steps(int d, int v) const {
   return steps_[(d - extra * model_->vmax()) * speeds + v] + extra;
 }
 
-int KinematicBound::rotations_between(int a, int b) const {
-  const int n = model_->num_headings();
-  const int turn = ((a - b) % n + n) % n;
-  return std::min(turn, n - turn);
+int KinematicBound::turns(int heading, int need, int goal_heading) const {
+  return turns_[(static_cast<std::size_t>(heading) * 16 + need) * model_->num_headings() + goal_heading];
 }
 
 int KinematicBound::operator()(const AgentState& s, int cell_distance, const AgentState& goal) const {
   if (cell_distance == 0) {
-    if (s.speed == 0) return rotations_between(s.heading, goal.heading);
+    // With no direction to visit, the walk is the shorter way round the circle.
+    if (s.speed == 0) return turns(s.heading, 0, goal.heading);
     return 2;  // it must leave the cell and come back
   }
   const Grid& grid = model_->grid();
   const int dx = grid.x(goal.cell) - grid.x(s.cell), dy = grid.y(goal.cell) - grid.y(s.cell);
   // Directions 0 east, 1 north (up the page, -y), 2 west, 3 south.
   const int need = (dx > 0 ? 1 : 0) | (dy < 0 ? 2 : 0) | (dx < 0 ? 4 : 0) | (dy > 0 ? 8 : 0);
-  const int n = model_->num_headings();
-  const int turns = turns_[(static_cast<std::size_t>(s.heading) * 16 + need) * n + goal.heading];
+  const int turns = this->turns(s.heading, need, goal.heading);
   // From rest the first rotation's last step may also accelerate.
   return min_steps(cell_distance, s.speed) + (s.speed == 0 ? std::max(turns - 1, 0) : turns);
 }

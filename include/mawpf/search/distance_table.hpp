@@ -76,7 +76,9 @@ class DistanceTable {
   // The label of a dense state index; nullptr outside a capped table's window.
   std::uint16_t* slot(std::uint32_t index) const;
   void start(AtRestIn goal);  // seeds the search; labels must be zero
-  void start_capped(int goal_cell, int exact_radius);
+  // Clears the frontier, places the window and, when capped, computes the
+  // cell distances; the radius is allocate()'s.
+  void start_search(int goal_cell);
   void expand_one();
   void cap();
   std::uint16_t estimate(std::uint32_t index) const;

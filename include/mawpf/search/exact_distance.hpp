@@ -49,7 +49,7 @@ class ExactDistanceSearch {
 };
 
 // c*_i of every agent from its table where the table knows it exactly (exact
-// tables, or starts within a capped table's radius), else by exact_distance,
+// tables, or starts within a capped table's radius), else by ExactDistanceSearch,
 // on `threads` threads; nullopt when the deadline passed first.
 // kUnreachable entries mean no path.
 std::optional<std::vector<int>> exact_start_distances(const Instance& instance, DistanceTables& tables,

@@ -22,10 +22,10 @@ class KinematicBound {
   int operator()(const AgentState& s, int cell_distance, const AgentState& goal) const;
 
  private:
-  // Steps from speed v to cover at least d cells and stop (d < kCruiseFrom),
-  // as a dynamic program; beyond it one step per Vmax cells.
+  // Steps from speed v to cover at least d cells and stop: a dynamic program
+  // up to cruise_from_ cells, one step per further Vmax cells beyond.
   int min_steps(int d, int v) const;
-  int rotations_between(int a, int b) const;
+  int turns(int heading, int need, int goal_heading) const;  // from turns_
   // Least rotation units of a walk on the heading circle from heading h that
   // visits every cardinal direction of `mask` (bit d: direction d) and ends
   // at heading g, as a table [(h * 16 + mask) * headings + g].

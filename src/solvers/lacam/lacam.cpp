@@ -155,9 +155,7 @@ void Search::expand_low(std::int32_t id, std::size_t low, int depth) {
   std::deque<LowNode>& tree = nodes_[id].tree;
   const auto first = static_cast<std::ptrdiff_t>(tree.size());
   DistanceTable& table = dist_.agent(agent);
-  model_->for_each_successor(top_config_[agent], [&](const AgentState& next) {
-    if (next.speed > 0 && !model_->stop_path_is_free(next)) return;
-    if (table.get(next) == DistanceTable::kUnreachable) return;
+  pibt::for_each_live_successor(*model_, table, top_config_[agent], [&](const AgentState& next) {
     tree.push_back(LowNode{static_cast<std::int32_t>(low), model_->index(next)});
   });
   portable_shuffle(tree.begin() + first, tree.end(), rng_);

@@ -147,12 +147,7 @@ void Planner::watch_progress(const Config& q) {
   }
 }
 
-std::vector<int> Planner::order() const {
-  std::vector<int> order(n_);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return priority_[a] > priority_[b]; });
-  return order;
-}
+std::vector<int> Planner::order() const { return pibt::priority_order(priority_); }
 
 // Q_{t+1}: the generator's first configuration; when it fails or runs out of
 // budget, the next configuration of the last successful plan (collision-free

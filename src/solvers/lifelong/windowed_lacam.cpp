@@ -17,14 +17,6 @@ std::uint64_t config_hash(const Config& q) {
   return h;
 }
 
-// Agents by decreasing priority, ties by index (as the lifelong planner).
-std::vector<int> order_of(const std::vector<double>& priorities) {
-  std::vector<int> order(priorities.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return priorities[a] > priorities[b]; });
-  return order;
-}
-
 }  // namespace
 
 WindowedLacam::WindowedLacam(const Instance& instance, DistanceTables& dist, pibt::Generator& generator,
@@ -57,7 +49,7 @@ std::int32_t WindowedLacam::add_node(Config q, std::int32_t parent, std::vector<
   node.parent = parent;
   node.depth = parent < 0 ? 0 : nodes_[parent].depth + 1;
   node.h = h_of(q);
-  node.order = order_of(priorities);
+  node.order = pibt::priority_order(priorities);
   node.priorities = std::move(priorities);
   node.tree.push_back(LowNode{-1, 0, AgentState{}});
   seen_.emplace(config_hash(q), id);
@@ -75,9 +67,7 @@ void WindowedLacam::expand_low(Node& node, std::size_t low) {
   const int agent = node.order[depth];
   const auto first = static_cast<std::ptrdiff_t>(node.tree.size());
   DistanceTable& table = dist_->agent(agent);
-  model_->for_each_successor(node.q[agent], [&](const AgentState& next) {
-    if (next.speed > 0 && !model_->stop_path_is_free(next)) return;
-    if (table.get(next) == DistanceTable::kUnreachable) return;
+  pibt::for_each_live_successor(*model_, table, node.q[agent], [&](const AgentState& next) {
     node.tree.push_back(LowNode{static_cast<std::int32_t>(low), depth + 1, next});
   });
   portable_shuffle(node.tree.begin() + first, node.tree.end(), rng_);

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "mawpf/model/motion_model.hpp"
+#include "mawpf/solvers/solver_params.hpp"
 #include "mawpf/util/deadline.hpp"
 #include "mawpf/model/state.hpp"
 
@@ -98,7 +99,7 @@ class HorizonPaths {
   // a 1000 x 1000 map) stops once it has passed, and ready() is then false.
   HorizonPaths(const MotionModel& model, int horizon, bool prune,
                std::size_t max_cache_bytes = kDefaultMaxCacheBytes, const Deadline* deadline = nullptr);
-  static constexpr std::size_t kDefaultMaxCacheBytes = std::size_t{512} << 20;
+  static constexpr std::size_t kDefaultMaxCacheBytes = std::size_t{PibtParams{}.candidate_cache_mb} << 20;
   bool ready() const { return ready_; }
 
   int horizon() const { return horizon_; }

@@ -306,13 +306,6 @@ void update_priorities(const Config& q, const Config& goals, std::vector<float>&
   }
 }
 
-std::vector<int> priority_order(const std::vector<float>& priorities) {
-  std::vector<int> order(priorities.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return priorities[a] > priorities[b]; });
-  return order;
-}
-
 Result solve(const Instance& instance, const SolveOptions& options) {
   SolverSetup setup(instance, options);
   if (const auto stop = setup.prepare()) return setup.make_result(*stop);

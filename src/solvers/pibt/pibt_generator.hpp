@@ -30,7 +30,9 @@
 //    constraint is unsatisfiable; generate() then reports failure.
 //  - Variant classic: the same procedure with L = 1 (one-step successors,
 //    fallback = first step of the stop path).
+#include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <random>
 #include <span>
 #include <vector>
@@ -142,8 +144,27 @@ class Generator {
 // back to the fraction at the goal.
 std::vector<float> initial_priorities(const Instance& instance, DistanceTables& dist);
 void update_priorities(const Config& q, const Config& goals, std::vector<float>& priorities);
-// Agents by decreasing priority (ties: lower index first).
-std::vector<int> priority_order(const std::vector<float>& priorities);
+// Agents by decreasing priority (ties: lower index first); float (LaCAM,
+// PIBT) or double (lifelong) priorities.
+template <class Priority>
+std::vector<int> priority_order(const std::vector<Priority>& priorities) {
+  std::vector<int> order(priorities.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return priorities[a] > priorities[b]; });
+  return order;
+}
+
+// The states LaCAM's constraint trees may fix an agent to from `s`: its
+// successors that can still brake (no dead end) and from which `table`
+// reaches the goal.
+template <class F>
+void for_each_live_successor(const MotionModel& model, DistanceTable& table, const AgentState& s, F&& f) {
+  model.for_each_successor(s, [&](const AgentState& next) {
+    if (next.speed > 0 && !model.stop_path_is_free(next)) return;
+    if (table.get(next) == DistanceTable::kUnreachable) return;
+    f(next);
+  });
+}
 
 // The rolling-horizon PIBT solver: generate L configurations, commit Q_1.
 
