@@ -6,8 +6,10 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 
+#include "mawpf/search/cell_distances.hpp"
 #include "mawpf/search/distance_table.hpp"
 #include "mawpf/io/scenario.hpp"
 
@@ -23,11 +25,26 @@ struct Fixture {
   mawpf::Instance instance;
 };
 
+// A 1000 x 1000 map, 20% blocked (scripts/make_large_map.py's kind), built in
+// memory: large maps are never stored in the repository.
+mawpf::Grid large_random_map() {
+  std::mt19937_64 rng(1);
+  std::bernoulli_distribution blocked(0.2);
+  std::string text = "type octile\nheight 1000\nwidth 1000\nmap\n";
+  for (int y = 0; y < 1000; ++y) {
+    for (int x = 0; x < 1000; ++x) text += blocked(rng) ? '@' : '.';
+    text += '\n';
+  }
+  return mawpf::parse_map(text, "random-1000-1000-20");
+}
+
 const Fixture& fixture(const std::string& name) {
   static std::map<std::string, std::unique_ptr<Fixture>> cache;
   auto& f = cache[name];
   if (!f) {
-    auto grid = std::make_shared<const mawpf::Grid>(mawpf::load_map(maps_dir() + "/" + name + ".map"));
+    auto grid = std::make_shared<const mawpf::Grid>(name == "random-1000-1000-20"
+                                                        ? large_random_map()
+                                                        : mawpf::load_map(maps_dir() + "/" + name + ".map"));
     f = std::make_unique<Fixture>(Fixture{grid, mawpf::generate_instance(grid, 64, mawpf::ModelParams{}, 1)});
   }
   return *f;
@@ -56,6 +73,24 @@ void BM_LazyStartQuery(benchmark::State& state, const std::string& map) {
   }
 }
 
+// The far-field part of a capped table: one cell BFS (CellDistances).
+void BM_CellDistances(benchmark::State& state, const std::string& map) {
+  const Fixture& f = fixture(map);
+  mawpf::CellDistances cells;
+  std::deque<std::uint32_t> queue;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    cells.compute(*f.instance.model, f.instance.goals[i++ % 64].cell, queue);
+    benchmark::DoNotOptimize(cells[0]);
+  }
+  state.counters["cells"] = static_cast<double>(cells.size());
+  state.counters["bytes_per_table"] = static_cast<double>(cells.bytes());
+}
+
+BENCHMARK_CAPTURE(BM_CellDistances, warehouse_20_40_10_2_2, std::string("warehouse-20-40-10-2-2"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CellDistances, random_1000_1000_20, std::string("random-1000-1000-20"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullTable, random_64_64_20, std::string("random-64-64-20"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullTable, warehouse_20_40_10_2_2, std::string("warehouse-20-40-10-2-2"))
     ->Unit(benchmark::kMillisecond);

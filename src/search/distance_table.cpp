@@ -7,34 +7,6 @@
 
 namespace mawpf {
 
-namespace {
-// 4-connected moves over passable cells to `goal`, per passable index
-// (kUnreachable outside its component): the far-field estimate of capped
-// goal tables.
-// `queue` is the (empty) frontier deque of the table: its small blocks come
-// from the heap, where a vector of all cells would be a fresh mapping per table.
-void cell_bfs(const MotionModel& model, int goal, std::vector<std::uint16_t>& dist,
-              std::deque<std::uint32_t>& queue) {
-  const int passable = static_cast<int>(model.num_states() / model.states_per_cell());
-  dist.assign(passable, DistanceTable::kUnreachable);
-  dist[model.passable_index(goal)] = 0;
-  queue.push_back(static_cast<std::uint32_t>(goal));
-  while (!queue.empty()) {
-    const int c = static_cast<int>(queue.front());
-    queue.pop_front();
-    const std::uint16_t next = static_cast<std::uint16_t>(dist[model.passable_index(c)] + 1);
-    for (int d = 0; d < 4; ++d) {
-      if (model.free_run(c, d) < 1) continue;
-      const int n = c + model.delta(d);
-      std::uint16_t& slot = dist[model.passable_index(n)];
-      if (slot != DistanceTable::kUnreachable) continue;
-      slot = next;
-      queue.push_back(static_cast<std::uint32_t>(n));
-    }
-  }
-}
-}  // namespace
-
 DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal, int exact_radius)
     : model_(&model), goal_(goal) {
   allocate(exact_radius);
@@ -112,7 +84,7 @@ void DistanceTable::start_search(int goal_cell) {
   frontier_.clear();
   capped_ = false;
   place_window(goal_cell);
-  if (radius_ > 0) cell_bfs(*model_, goal_cell, cell_dist_, frontier_);
+  if (radius_ > 0) cell_dist_.compute(*model_, goal_cell, frontier_);
 }
 
 void DistanceTable::start(AtRestIn goal) {
@@ -236,8 +208,7 @@ void DistanceTable::complete() {
 }
 
 std::size_t DistanceTable::bytes() const {
-  return size_ * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t) +
-         cell_dist_.capacity() * sizeof(std::uint16_t);
+  return size_ * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t) + cell_dist_.bytes();
 }
 
 int resolve_exact_radius(int requested, const MotionModel& model, int agents, std::size_t auto_work,

@@ -16,7 +16,7 @@ void ExactDistanceSearch::clear() {
   for (auto& bucket : buckets_) bucket.clear();
 }
 
-std::optional<int> ExactDistanceSearch::run(std::span<const std::uint16_t> cell_distance,
+std::optional<int> ExactDistanceSearch::run(const CellDistances& cell_distance,
                                             const AgentState& start, const AgentState& goal,
                                             const Deadline& deadline) {
   const MotionModel& model = *model_;

@@ -9,8 +9,8 @@
 // released when the search completes. 1000 agents on warehouse-20-40-10-2-2
 // (620,096 states at Vmax=2, Trot=2) cost 1000 x 1.24 MB = 1.24 GB.
 // Capped tables (exact_radius R > 0, the scalable heuristic) keep labels only
-// for a window of (2 R Vmax + 1)^2 cells around the goal plus 2 bytes of cell
-// distance per passable cell: 112 KB per agent on that map at R = 8.
+// for a window of (2 R Vmax + 1)^2 cells around the goal plus a bit over one
+// byte of cell distance per passable cell (CellDistances).
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
@@ -21,6 +21,7 @@
 #include "mawpf/util/deadline.hpp"
 #include "mawpf/model/instance.hpp"
 #include "mawpf/model/motion_model.hpp"
+#include "mawpf/search/cell_distances.hpp"
 
 namespace mawpf {
 
@@ -66,7 +67,7 @@ class DistanceTable {
   bool labelled(const AgentState& s) const;
   // 4-connected cell distances to the goal cell per passable index, kept by
   // capped tables only (empty otherwise).
-  const std::vector<std::uint16_t>& cell_distances() const { return cell_dist_; }
+  const CellDistances& cell_distances() const { return cell_dist_; }
   std::size_t bytes() const;
   const AgentState& goal() const { return goal_; }
 
@@ -110,7 +111,7 @@ class DistanceTable {
   int radius_ = 0;
   bool capped_ = false;
   int far_offset_ = 0;
-  std::vector<std::uint16_t> cell_dist_;
+  CellDistances cell_dist_;
 };
 
 // The exact radius a run uses: `requested` when >= 0; else (auto) 0 (exact

@@ -6,7 +6,6 @@
 // at a small fraction of a full backward search per agent.
 #include <cstdint>
 #include <optional>
-#include <span>
 #include <vector>
 
 #include "mawpf/model/instance.hpp"
@@ -26,10 +25,10 @@ class ExactDistanceSearch {
  public:
   explicit ExactDistanceSearch(const MotionModel& model);
   // `cell_distance`: 4-connected cell distances to the goal cell per passable
-  // index (0xFFFF: unreachable). Returns the distance, -1 when there is no
+  // index (CellDistances::kUnreachable outside the goal's component). Returns the distance, -1 when there is no
   // path, or nullopt when the deadline passed first (checked every few
   // thousand expansions).
-  std::optional<int> run(std::span<const std::uint16_t> cell_distance, const AgentState& start,
+  std::optional<int> run(const CellDistances& cell_distance, const AgentState& start,
                          const AgentState& goal, const Deadline& deadline);
   long long expansions() const { return expansions_; }  // over all runs
 
