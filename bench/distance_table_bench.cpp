@@ -77,10 +77,9 @@ void BM_LazyStartQuery(benchmark::State& state, const std::string& map) {
 void BM_CellDistances(benchmark::State& state, const std::string& map) {
   const Fixture& f = fixture(map);
   mawpf::CellDistances cells;
-  std::deque<std::uint32_t> queue;
   std::size_t i = 0;
   for (auto _ : state) {
-    cells.compute(*f.instance.model, f.instance.goals[i++ % 64].cell, queue);
+    cells.compute(*f.instance.model, f.instance.goals[i++ % 64].cell);
     benchmark::DoNotOptimize(cells[0]);
   }
   state.counters["cells"] = static_cast<double>(cells.size());

@@ -45,13 +45,11 @@ TEST(CellDistances, MatchThePlainSearchOnBenchmarkMaps) {
   for (const char* name : {"random-64-64-20", "warehouse-10-20-10-2-1", "room-32-32-4"}) {
     auto grid = testing::shared_map(name);
     MotionModel model(*grid, ModelParams{});
-    std::deque<std::uint32_t> queue;
     CellDistances cells;
     for (int goal = 0, tried = 0; goal < grid->width() * grid->height() && tried < 5; goal += 397) {
       if (!grid->passable(goal)) continue;
       ++tried;
-      cells.compute(model, goal, queue);
-      EXPECT_TRUE(queue.empty());
+      cells.compute(model, goal);
       expect_matches_bfs(model, goal, cells);
       // About one byte per cell: the point of the encoding.
       EXPECT_LE(cells.bytes(), cells.size() + cells.size() / 8 + 64 * sizeof(std::uint32_t)) << name;
@@ -71,9 +69,8 @@ TEST(CellDistances, FarApartNeighboursAndUnreachableCells) {
   pocket[0] = '.';
   auto grid = testing::inline_map(open + "\n" + wall + "\n" + open + "\n" + std::string(300, '@') + "\n" + pocket);
   MotionModel model(*grid, ModelParams{});
-  std::deque<std::uint32_t> queue;
   CellDistances cells;
-  cells.compute(model, grid->cell(0, 0), queue);
+  cells.compute(model, grid->cell(0, 0));
   EXPECT_GT(cells.exceptions(), 0u);
   expect_matches_bfs(model, grid->cell(0, 0), cells);
   EXPECT_EQ(cells[model.passable_index(grid->cell(0, 2))], 600);

@@ -80,12 +80,34 @@ TEST(ExactDistance, CappedTablesGiveTheExactStartDistances) {
   DistanceTables exact(instance), capped(instance, 6);
   const auto a = exact_start_distances(instance, exact, 2, Deadline());
   const auto b = exact_start_distances(instance, capped, 2, Deadline());
-  ASSERT_TRUE(a && b);
-  EXPECT_EQ(*a, *b);
-  EXPECT_EQ(*a, exact.start_distances());
+  ASSERT_TRUE(a.all_exact() && b.all_exact());
+  EXPECT_EQ(a.distances, b.distances);
+  EXPECT_EQ(a.distances, exact.start_distances());
   int beyond = 0;
   for (int i = 0; i < instance.num_agents(); ++i) beyond += capped.agent(i).labelled(instance.starts[i]) ? 0 : 1;
   EXPECT_GT(beyond, 0);  // the radius is small enough that A* ran
+}
+
+// A budget that is over before any A* ends: the agents beyond the radius
+// count with a lower bound (soc_lb_exact=0 in the result), the others stay exact.
+TEST(ExactDistance, ExpiredBudgetGivesALowerBoundPerAgent) {
+  auto grid = testing::shared_map("random-32-32-20");
+  const Instance instance = generate_instance(grid, 60, ModelParams{}, 7);
+  DistanceTables exact(instance), capped(instance, 6);
+  const auto truth = exact_start_distances(instance, exact, 1, Deadline()).distances;
+  const auto cut = exact_start_distances(instance, capped, 1, Deadline(0));
+  int beyond = 0, below = 0;
+  for (int i = 0; i < instance.num_agents(); ++i) {
+    const bool within = capped.agent(i).labelled(instance.starts[i]);
+    beyond += within ? 0 : 1;
+    if (within) EXPECT_EQ(cut.distances[i], truth[i]) << "agent " << i;
+    EXPECT_LE(cut.distances[i], truth[i]) << "agent " << i;
+    EXPECT_GT(cut.distances[i], 0) << "agent " << i;
+    below += cut.distances[i] < truth[i] ? 1 : 0;
+  }
+  EXPECT_GT(beyond, 0);
+  EXPECT_EQ(cut.exact_agents, instance.num_agents() - beyond);
+  EXPECT_GT(below, 0);  // the bound is not c*_i by accident everywhere
 }
 
 }  // namespace

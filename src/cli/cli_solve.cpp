@@ -174,7 +174,10 @@ ResultFile make_result_file(const Instance& instance, const SolveFlags& f, const
 // (SPEC 6: a smaller valid bound, soc_lb_exact=0, where the exact one does not fit).
 LowerBound compute_lower_bound(const Instance& instance, const Result& result, const Deadline& deadline,
                                int threads) {
-  if (result.soc_lb) return LowerBound{*result.soc_lb, result.soc_lb_exact, instance.num_agents(), false};
+  if (result.soc_lb) {
+    const int exact_agents = result.soc_lb_exact ? instance.num_agents() : result.soc_lb_exact_agents;
+    return LowerBound{*result.soc_lb, result.soc_lb_exact, exact_agents, false};
+  }
   return lower_bound_within(instance, deadline, threads);
 }
 

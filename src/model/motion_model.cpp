@@ -25,6 +25,13 @@ MotionModel::MotionModel(const Grid& grid, ModelParams params)
       run_[c * 4 + d] = static_cast<std::uint8_t>(n);
     }
   }
+  neighbours_.assign(static_cast<std::size_t>(num_passable_) * 4, kNoNeighbour);
+  for (int p = 0; p < num_passable_; ++p) {
+    const int c = passable_cells_[p];
+    for (int d = 0; d < 4; ++d) {
+      if (run_[c * 4 + d] > 0) neighbours_[p * 4 + d] = static_cast<std::uint32_t>(passable_index_[c + delta_[d]]);
+    }
+  }
   build_primitives();
 }
 

@@ -4,10 +4,6 @@
 
 namespace mawpf {
 
-namespace {
-constexpr std::uint32_t kLayerEnd = 0xFFFFFFFFu;  // separates BFS layers in the queue
-}
-
 // Breadth-first order reaches a block first at its least distance, so the
 // first distance set in a block is its base and every later offset is >= 0.
 void CellDistances::set(std::size_t i, std::uint16_t distance) {
@@ -22,40 +18,34 @@ void CellDistances::set(std::size_t i, std::uint16_t distance) {
   }
 }
 
-void CellDistances::compute(const MotionModel& model, int goal_cell, std::deque<std::uint32_t>& queue) {
+void CellDistances::compute(const MotionModel& model, int goal_cell) {
   const std::size_t passable = model.num_states() / model.states_per_cell();
   offset_.assign(passable, kUnset);
   base_.assign((passable + kBlock - 1) / kBlock, kUnreachable);
   exceptions_.clear();
-  // The distance of a popped cell is the layer count, not a lookup (an
-  // exception is not searchable before the list is sorted).
-  std::uint16_t distance = 0;
-  set(model.passable_index(goal_cell), 0);
-  queue.push_back(static_cast<std::uint32_t>(goal_cell));
-  queue.push_back(kLayerEnd);
-  while (!queue.empty()) {
-    const std::uint32_t c = queue.front();
-    queue.pop_front();
-    if (c == kLayerEnd) {
-      if (queue.empty()) break;
-      // 16-bit distances, as the state tables' labels: cells beyond 65,534
-      // moves (only a maze-like map of millions of cells has them) stay
-      // kUnreachable instead of wrapping around.
-      if (++distance == kUnreachable - 1) break;
-      queue.push_back(kLayerEnd);
-      continue;
+  // Layer by layer, so a popped cell's distance is the layer count, not a
+  // lookup (an exception is not searchable before the list is sorted); in
+  // passable indices, so a cell costs its neighbour list and their offsets.
+  // A BFS layer is small (thousands of cells), so these stay on the heap
+  // instead of becoming fresh mappings per table.
+  std::vector<std::uint32_t> layer{static_cast<std::uint32_t>(model.passable_index(goal_cell))}, next;
+  set(layer[0], 0);
+  // 16-bit distances, as the state tables' labels: cells beyond 65,534
+  // moves (only a maze-like map of millions of cells has them) stay
+  // kUnreachable instead of wrapping around.
+  for (std::uint16_t distance = 1; !layer.empty() && distance < kUnreachable; ++distance) {
+    next.clear();
+    for (const std::uint32_t p : layer) {
+      const std::uint32_t* around = model.passable_neighbours(p);
+      for (int d = 0; d < 4; ++d) {
+        const std::uint32_t q = around[d];
+        if (q == MotionModel::kNoNeighbour || offset_[q] != kUnset) continue;
+        set(q, distance);
+        next.push_back(q);
+      }
     }
-    const int cell = static_cast<int>(c);
-    for (int d = 0; d < 4; ++d) {
-      if (model.free_run(cell, d) < 1) continue;
-      const int n = cell + model.delta(d);
-      const std::size_t i = model.passable_index(n);
-      if (offset_[i] != kUnset) continue;
-      set(i, static_cast<std::uint16_t>(distance + 1));
-      queue.push_back(static_cast<std::uint32_t>(n));
-    }
+    layer.swap(next);
   }
-  queue.clear();
   std::sort(exceptions_.begin(), exceptions_.end());
   exceptions_.shrink_to_fit();
 }

@@ -84,7 +84,7 @@ void DistanceTable::start_search(int goal_cell) {
   frontier_.clear();
   capped_ = false;
   place_window(goal_cell);
-  if (radius_ > 0) cell_dist_.compute(*model_, goal_cell, frontier_);
+  if (radius_ > 0) cell_dist_.compute(*model_, goal_cell);
 }
 
 void DistanceTable::start(AtRestIn goal) {
@@ -241,13 +241,14 @@ long long DistanceTables::lower_bound() {
   return sum;
 }
 
-void DistanceTables::warm_up(int threads, const Deadline& deadline) {
+void DistanceTables::warm_up(int threads, const Deadline& deadline, const std::function<void()>& on_table) {
   // Each index is taken by one thread only, so tables_[i] is written by one thread.
   for_each_index_on_threads(
       instance_->num_agents(), threads,
       [&](int i) {
         if (!tables_[i]) tables_[i] = make(i);
         tables_[i]->get_within(instance_->starts[i], deadline);
+        if (on_table) on_table();
       },
       [&] { return !deadline.expired(); });
 }

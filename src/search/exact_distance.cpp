@@ -53,7 +53,11 @@ std::optional<int> ExactDistanceSearch::run(const CellDistances& cell_distance,
         expansions_ += expanded;
         return g;
       }
-      if (++expanded % 4096 == 0 && deadline.expired()) return std::nullopt;
+      if (++expanded % 4096 == 0 && deadline.expired()) {
+        proven_bound_ = static_cast<int>(b) + f0;
+        expansions_ += expanded;
+        return std::nullopt;
+      }
       if (g + 1 >= 0xFFFE) continue;
       const int f = static_cast<int>(b) + f0;
       model.for_each_successor(model.state_at(e.state), [&](const AgentState& next) {
@@ -69,10 +73,10 @@ std::optional<int> ExactDistanceSearch::run(const CellDistances& cell_distance,
   return -1;
 }
 
-std::optional<std::vector<int>> exact_start_distances(const Instance& instance, DistanceTables& tables,
-                                                      int threads, const Deadline& deadline) {
+StartDistances exact_start_distances(const Instance& instance, DistanceTables& tables, int threads,
+                                     const Deadline& budget, const std::function<void()>& on_search) {
   const int n = instance.num_agents();
-  std::vector<int> distances(n, 0);
+  StartDistances out{std::vector<int>(n, 0), n};
   std::vector<int> searched;  // agents whose capped table does not reach the start
   for (int i = 0; i < n; ++i) {
     DistanceTable& table = tables.agent(i);
@@ -81,25 +85,42 @@ std::optional<std::vector<int>> exact_start_distances(const Instance& instance, 
     // labelled (exact) or the value is an estimate.
     const int d = table.get(start);
     if (!table.is_capped() || table.labelled(start)) {
-      distances[i] = d;
+      out.distances[i] = d;
     } else {
       searched.push_back(i);
     }
   }
-  if (searched.empty()) return distances;
-  std::atomic<bool> timed_out{false};
+  // Until its search ends, an agent counts with the bound that guides it; a
+  // start in another component of the cell graph needs no search.
+  const KinematicBound bound(*instance.model);
+  std::erase_if(searched, [&](int i) {
+    const int cells = tables.agent(i).cell_distances()[instance.model->passable_index(instance.starts[i].cell)];
+    if (cells == CellDistances::kUnreachable) {
+      out.distances[i] = DistanceTable::kUnreachable;
+      return true;
+    }
+    out.distances[i] = bound(instance.starts[i], cells, instance.goals[i]);
+    return false;
+  });
+  if (searched.empty()) return out;
+  std::atomic<int> inexact{static_cast<int>(searched.size())};
   // One search (and its state-sized scratch) per thread, reused agent after agent.
   for_each_index_with_state(
       static_cast<int>(searched.size()), threads, [&] { return ExactDistanceSearch(*instance.model); },
       [&](ExactDistanceSearch& search, int k) {
         const int i = searched[k];
-        const auto d = search.run(tables.agent(i).cell_distances(), instance.starts[i], instance.goals[i], deadline);
-        if (!d) timed_out = true;
-        distances[i] = !d || *d < 0 ? DistanceTable::kUnreachable : *d;
+        const auto d = search.run(tables.agent(i).cell_distances(), instance.starts[i], instance.goals[i], budget);
+        if (d) {
+          out.distances[i] = *d < 0 ? DistanceTable::kUnreachable : *d;
+          --inexact;
+        } else {
+          out.distances[i] = std::max(out.distances[i], search.proven_bound());
+        }
+        if (on_search) on_search();
       },
-      [&] { return !timed_out && !deadline.expired(); });
-  if (timed_out || deadline.expired()) return std::nullopt;
-  return distances;
+      [&] { return !budget.expired(); });
+  out.exact_agents = n - inexact;
+  return out;
 }
 
 }  // namespace mawpf

@@ -5,6 +5,7 @@
 
 #include "mawpf/search/exact_distance.hpp"
 #include "mawpf/util/background_release.hpp"
+#include "solvers/setup_progress.hpp"
 
 namespace mawpf {
 
@@ -21,14 +22,21 @@ SolverSetup::~SolverSetup() {
 
 std::optional<SolveStatus> SolverSetup::prepare() {
   const double begin_ms = options_->deadline.elapsed_ms();
-  tables_.warm_up(std::max(1, options_->threads), options_->deadline);
+  const int threads = std::max(1, options_->threads);
+  SetupProgress tables_progress(*options_, "distance tables", instance_->num_agents());
+  tables_.warm_up(threads, options_->deadline, [&] { tables_progress.item_done(); });
   tables_ms_ = options_->deadline.elapsed_ms() - begin_ms;
   // A warm-up cut short leaves tables unfinished: reading c* now would
   // finish them past the deadline.
   if (options_->deadline.expired()) return SolveStatus::kTimeout;
-  auto exact = exact_start_distances(*instance_, tables_, std::max(1, options_->threads), options_->deadline);
-  if (!exact) return SolveStatus::kTimeout;
-  distances_ = std::move(*exact);
+  SetupProgress exact_progress(*options_, "exact c*_i (A*)", instance_->num_agents());
+  const Deadline& deadline = options_->deadline;
+  const Deadline budget = deadline.sooner(options_->params.tables.exact_lb_share * deadline.remaining_ms());
+  StartDistances exact = exact_start_distances(*instance_, tables_, threads, budget,
+                                               [&] { exact_progress.item_done(); });
+  if (deadline.expired()) return SolveStatus::kTimeout;
+  distances_ = std::move(exact.distances);
+  exact_agents_ = exact.exact_agents;
   distances_ms_ = options_->deadline.elapsed_ms() - begin_ms - tables_ms_;
   for (int d : distances_) {
     if (d == DistanceTable::kUnreachable) return SolveStatus::kUnsolvable;
@@ -56,7 +64,8 @@ Result SolverSetup::make_result(SolveStatus status) const {
   result.stats.set("table_bytes_per_agent", static_cast<long long>(tables_.bytes() / static_cast<std::size_t>(n)));
   if (prepared_) {
     result.soc_lb = lower_bound_;
-    result.soc_lb_exact = true;
+    result.soc_lb_exact = exact_agents_ == instance_->num_agents();
+    result.soc_lb_exact_agents = exact_agents_;
   }
   return result;
 }

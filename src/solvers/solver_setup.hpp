@@ -32,13 +32,15 @@ class SolverSetup {
 
   DistanceTables& tables() { return tables_; }
   // c*_i per agent and LB = sum of c*_i; valid after prepare() returned nullopt.
+  // Where the A* for c*_i did not end within its budget (TableParams::
+  // exact_lb_share) an entry is a lower bound on c*_i and LB is inexact.
   const std::vector<int>& start_distances() const { return distances_; }
   long long lower_bound() const { return lower_bound_; }
   bool prepared() const { return prepared_; }
   // Decreasing c*_i, ties by lower index: long trips first, as they have the
   // fewest detours to spare (PP's order, and LNS2's initial one).
   std::vector<int> default_order() const;
-  // A result with `status` and, once prepared, the exact soc_lb.
+  // A result with `status` and, once prepared, soc_lb (exact or marked not).
   Result make_result(SolveStatus status) const;
 
  private:
@@ -47,6 +49,7 @@ class SolverSetup {
   DistanceTables tables_;
   std::vector<int> distances_;
   long long lower_bound_ = 0;
+  int exact_agents_ = 0;  // agents whose distances_ entry is c*_i (the others: a lower bound)
   bool prepared_ = false;
   double tables_ms_ = 0;     // table warm-up (up to each start)
   double distances_ms_ = 0;  // exact c*_i beyond the tables (capped tables)

@@ -64,6 +64,11 @@ class MotionModel {
   // Raw access for tight loops over dense indices (distance tables).
   int cell_of_index(std::uint32_t index) const { return passable_cells_[index / states_per_cell_]; }
   int passable_index(int cell) const { return passable_index_[cell]; }
+  // The passable indices of the 4-connected neighbours of passable index p,
+  // E N W S (kNoNeighbour where blocked): the cell searches of large maps
+  // walk these without going through grid cells (CellDistances).
+  static constexpr std::uint32_t kNoNeighbour = 0xFFFFFFFFu;
+  const std::uint32_t* passable_neighbours(std::size_t p) const { return neighbours_.data() + p * 4; }
 
   // Cells advanced one unit along cardinal direction d (0=E,1=N,2=W,3=S).
   int delta(int direction) const { return delta_[direction]; }
@@ -141,6 +146,7 @@ class MotionModel {
   std::vector<std::int32_t> passable_index_;  // cell -> index among passable cells
   std::vector<std::int32_t> passable_cells_;  // index -> cell
   std::vector<std::uint8_t> run_;             // cell*4+dir -> free cells ahead (<= Vmax)
+  std::vector<std::uint32_t> neighbours_;     // passable index*4+dir -> passable index
   std::vector<std::vector<Primitive>> forward_;
   std::vector<std::vector<Primitive>> reverse_;
   std::vector<std::vector<Primitive>> reverse_by_local_;

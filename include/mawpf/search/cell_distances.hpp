@@ -11,7 +11,6 @@
 // not fit (a wall that forces a long detour between neighbours) is kept
 // exactly in a sorted side list.
 #include <cstdint>
-#include <deque>
 #include <utility>
 #include <vector>
 
@@ -26,9 +25,7 @@ class CellDistances {
   static constexpr std::size_t kBlock = std::size_t{1} << kBlockShift;
 
   // Breadth-first search from `goal_cell` over the model's passable cells.
-  // `queue` is scratch (left empty): a deque's small blocks come from the
-  // heap, where a vector of all cells would be a fresh mapping per table.
-  void compute(const MotionModel& model, int goal_cell, std::deque<std::uint32_t>& queue);
+  void compute(const MotionModel& model, int goal_cell);
 
   // Distance of the cell with passable index `i`; kUnreachable outside the
   // goal's component.

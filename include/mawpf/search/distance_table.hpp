@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -145,8 +146,9 @@ class DistanceTables {
   // workers, one at a time, and each search checks the deadline as it runs,
   // so this returns within about a millisecond of the deadline; tables not
   // reached stay absent (created lazily by agent()). An exception in a worker
-  // (std::bad_alloc) is rethrown here.
-  void warm_up(int threads, const Deadline& deadline);
+  // (std::bad_alloc) is rethrown here. `on_table` runs (on the worker's
+  // thread) after each table: a progress hook.
+  void warm_up(int threads, const Deadline& deadline, const std::function<void()>& on_table = {});
   std::size_t bytes() const;
 
  private:

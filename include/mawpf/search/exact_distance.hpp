@@ -5,6 +5,7 @@
 // the goal, DistanceTable's exact_radius); this keeps soc_lb exact for them
 // at a small fraction of a full backward search per agent.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,9 @@ class ExactDistanceSearch {
   std::optional<int> run(const CellDistances& cell_distance, const AgentState& start,
                          const AgentState& goal, const Deadline& deadline);
   long long expansions() const { return expansions_; }  // over all runs
+  // After a run cut short by the deadline: a lower bound on its distance,
+  // the f of the states being expanded (every cheaper path was ruled out).
+  int proven_bound() const { return proven_bound_; }
 
  private:
   void clear();
@@ -45,13 +49,24 @@ class ExactDistanceSearch {
   };
   std::vector<std::vector<Entry>> buckets_;
   long long expansions_ = 0;
+  int proven_bound_ = 0;
+};
+
+struct StartDistances {
+  // c*_i per agent, or for the agents whose search did not end within the
+  // budget a lower bound on it (KinematicBound, or what the cut A* proved).
+  // kUnreachable entries mean no path.
+  std::vector<int> distances;
+  int exact_agents = 0;
+  bool all_exact() const { return exact_agents == static_cast<int>(distances.size()); }
 };
 
 // c*_i of every agent from its table where the table knows it exactly (exact
-// tables, or starts within a capped table's radius), else by ExactDistanceSearch,
-// on `threads` threads; nullopt when the deadline passed first.
-// kUnreachable entries mean no path.
-std::optional<std::vector<int>> exact_start_distances(const Instance& instance, DistanceTables& tables,
-                                                      int threads, const Deadline& deadline);
+// tables, or starts within a capped table's radius), else by ExactDistanceSearch
+// on `threads` threads until `budget` expires (on a 1000 x 1000 map one A*
+// can take seconds). `on_search` runs (on the worker's thread) after each
+// A*: a progress hook.
+StartDistances exact_start_distances(const Instance& instance, DistanceTables& tables, int threads,
+                                     const Deadline& budget, const std::function<void()>& on_search = {});
 
 }  // namespace mawpf

@@ -64,6 +64,7 @@ struct Result {
   // false when a smaller valid lower bound stands in for it (SPEC 6).
   std::optional<long long> soc_lb;
   bool soc_lb_exact = true;
+  int soc_lb_exact_agents = 0;  // agents with their exact c*_i in soc_lb, when !soc_lb_exact
   Stats stats;
 };
 

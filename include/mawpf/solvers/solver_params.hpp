@@ -131,6 +131,11 @@ struct TableParams {
   int exact_radius = -1;
   int auto_radius = 16;
   std::size_t auto_work = std::size_t{1} << 29;
+  // Share of the time left after the tables that the A* for exact c*_i
+  // (capped tables) may take before the search starts; agents not done by
+  // then count in soc_lb with a lower bound (soc_lb_exact=0). On a
+  // 1000 x 1000 map one A* can take seconds.
+  double exact_lb_share = 0.25;
 };
 
 struct SolverParams {

@@ -3,6 +3,7 @@
 // carry the run's memory budget (memory_watch.hpp): expired() is then also
 // true once the budget is exceeded, so every place that stops at the deadline
 // also stops at the budget; memory_exceeded() tells the two apart.
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -22,6 +23,13 @@ class Deadline {
   bool memory_exceeded() const { return memory_ && memory_->exceeded(); }
   double limit_ms() const { return limit_ms_; }
   double remaining_ms() const { return limit_ms_ - elapsed_ms(); }
+  // The same run's deadline (same start and memory budget) moved up to at
+  // most `ms` from now: a budget for one phase of the run.
+  Deadline sooner(double ms) const {
+    Deadline d = *this;
+    d.limit_ms_ = std::min(limit_ms_, elapsed_ms() + ms);
+    return d;
+  }
 
  private:
   Clock::time_point start_;
