@@ -48,6 +48,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->transform(strict_int(1, 1 << 20)),
        pibt_like);
+  bind(app.add_option("--subtree-budget", f.params.pibt.subtree_budget,
+                      "pibt/lacam: nested PIBT calls allowed below one top-level call (priority inheritance)")
+           ->capture_default_str()
+           ->transform(strict_int(1, 1 << 30)),
+       pibt_like);
   bind(app.add_option("--pibt-variant", f.pibt_variant, "pibt/lacam: multistep (paper) or classic (one step)")
            ->capture_default_str()
            ->check(CLI::IsMember({"multistep", "classic"})),

@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <tuple>
 
 namespace mawpf {
 
 std::size_t CandidateSet::bytes() const {
   return sizeof(CandidateSet) + nodes.capacity() * sizeof(Node) +
          (leaf.capacity() + chains.capacity()) * sizeof(std::uint32_t) + moves.capacity() +
-         first_of.capacity() + firsts.capacity() * sizeof(AgentState);
+         first_of.capacity() + firsts.capacity() * sizeof(AgentState) +
+         last_of.capacity() * sizeof(std::uint32_t) + lasts.capacity() * sizeof(AgentState);
 }
 
 namespace {
@@ -167,7 +169,27 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   set->moves.assign(scratch.moves.begin(), scratch.moves.end());
   set->first_of.assign(scratch.first_of.begin(), scratch.first_of.end());
   set->firsts.assign(scratch.firsts.begin(), scratch.firsts.end());
+  index_distinct_lasts(*set);
   return set;
+}
+
+void HorizonPaths::index_distinct_lasts(CandidateSet& set) {
+  const auto key = [](const AgentState& s) {
+    return std::tuple(s.cell, s.heading, s.speed);
+  };
+  std::vector<std::pair<std::tuple<int, int, int>, std::uint32_t>> by_state;
+  by_state.reserve(set.size());
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    by_state.emplace_back(key(set.nodes[set.leaf[k]].state), static_cast<std::uint32_t>(k));
+  }
+  std::sort(by_state.begin(), by_state.end());
+  set.last_of.assign(set.size(), 0);
+  set.lasts.clear();
+  for (std::size_t q = 0; q < by_state.size(); ++q) {
+    if (q == 0 || by_state[q].first != by_state[q - 1].first) set.lasts.push_back(set.nodes[set.leaf[by_state[q].second]].state);
+    set.last_of[by_state[q].second] = static_cast<std::uint32_t>(set.lasts.size() - 1);
+  }
+  set.lasts.shrink_to_fit();
 }
 
 std::uint32_t HorizonPaths::add_node(CandidateSet& set, std::uint32_t state, std::uint32_t parent) {

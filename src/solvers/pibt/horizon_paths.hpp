@@ -54,6 +54,10 @@ struct CandidateSet {
   std::vector<std::uint8_t> moves;        // number of state-changing steps
   std::vector<std::uint8_t> first_of;     // index into `firsts`
   std::vector<AgentState> firsts;         // the distinct first states
+  // Candidates share last states (one per first state each, with pruning):
+  // the distinct ones, so that a ranking looks each distance up once.
+  std::vector<std::uint32_t> last_of;     // index into `lasts`
+  std::vector<AgentState> lasts;
 
   std::size_t size() const { return moves.size(); }
   const AgentState& first(std::size_t k) const { return firsts[first_of[k]]; }
@@ -75,6 +79,10 @@ class CandidateView {
   int moves(std::size_t k) const { return set_->moves[k]; }
   // MotionModel::index of candidate k's last state.
   std::uint32_t last_index(std::size_t k) const { return model_->index(state(set_->leaf[k])); }
+  // The distinct last states: candidate k ends in distinct_last(last_of(k)).
+  std::size_t num_distinct_lasts() const { return set_->lasts.size(); }
+  std::uint32_t distinct_last_index(std::size_t j) const { return model_->index(placed(set_->lasts[j])); }
+  std::uint32_t last_of(std::size_t k) const { return set_->last_of[k]; }
   // Writes candidate k's L states to `out` (size L).
   void path(std::size_t k, std::span<AgentState> out) const {
     const std::uint32_t* ids = chain(k);
@@ -130,6 +138,7 @@ class HorizonPaths {
   void best_paths(CandidateSet& set, std::uint32_t start, std::uint32_t first);
   std::uint32_t add_node(CandidateSet& set, std::uint32_t state, std::uint32_t parent);
   void add_leaf(CandidateSet& set, std::uint32_t node, int moves);
+  static void index_distinct_lasts(CandidateSet& set);
   // Windows wider than this are not compared (long horizons, high speeds):
   // every cell is then its own class.
   static constexpr int kMaxSharedReach = 24;

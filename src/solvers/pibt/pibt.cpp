@@ -16,7 +16,6 @@ constexpr int kTieBits = 18;
 constexpr int kMovesBits = 6;
 constexpr std::uint64_t kIndexMask = (std::uint64_t{1} << kIndexBits) - 1;
 constexpr std::uint64_t kTieMask = (std::uint64_t{1} << kTieBits) - 1;
-constexpr std::uint64_t kNoKey = ~std::uint64_t{0};
 
 int effective_horizon(const PibtParams& params) {
   return params.variant == PibtVariant::kClassic ? 1 : params.horizon;
@@ -137,13 +136,20 @@ bool Generator::step_is_free(const Config& from, const Config& to) {
   return ok;
 }
 
-std::uint64_t Generator::make_key(DistanceTable& table, const CandidateView& cands, std::size_t k,
-                                  std::uint64_t salt) {
-  const std::uint64_t d = table.get_index(cands.last_index(k));
-  if (d == DistanceTable::kUnreachable) return kNoKey;
-  const std::uint64_t tie = mix64(salt ^ k) & kTieMask;
-  return (d << (kMovesBits + kTieBits + kIndexBits)) |
-         (static_cast<std::uint64_t>(cands.moves(k)) << (kTieBits + kIndexBits)) | (tie << kIndexBits) | k;
+void Generator::rank_candidates(DistanceTable& table, const CandidateView& cands, std::uint64_t salt,
+                                std::vector<std::uint64_t>& keys) {
+  last_distance_.resize(cands.num_distinct_lasts());
+  for (std::size_t j = 0; j < last_distance_.size(); ++j) {
+    last_distance_[j] = table.get_index(cands.distinct_last_index(j));
+  }
+  for (std::size_t k = 0; k < cands.size(); ++k) {
+    const std::uint64_t d = last_distance_[cands.last_of(k)];
+    if (d == DistanceTable::kUnreachable) continue;
+    const std::uint64_t tie = mix64(salt ^ k) & kTieMask;
+    keys.push_back((d << (kMovesBits + kTieBits + kIndexBits)) |
+                   (static_cast<std::uint64_t>(cands.moves(k)) << (kTieBits + kIndexBits)) | (tie << kIndexBits) |
+                   k);
+  }
 }
 
 bool Generator::plan(int i) {
@@ -186,10 +192,7 @@ bool Generator::plan_full_sort(int i, const CandidateView& cands, std::size_t me
   DistanceTable& table = dist_->agent(i);
   const std::uint64_t salt = rng_();
   const std::size_t begin = keys_.size();
-  for (std::size_t k = 0; k < cands.size(); ++k) {
-    const std::uint64_t key = make_key(table, cands, k, salt);
-    if (key != kNoKey) keys_.push_back(key);
-  }
+  rank_candidates(table, cands, salt, keys_);
   const std::size_t end = keys_.size();
   std::sort(keys_.begin() + static_cast<std::ptrdiff_t>(begin), keys_.end());
   bool ok = false;
@@ -206,11 +209,7 @@ void Generator::refresh_ranking(int i, const CandidateView& cands) {
   r.sorted = 0;
   r.keys.clear();
   DistanceTable& table = dist_->agent(i);
-  const std::uint64_t salt = rng_();
-  for (std::size_t k = 0; k < cands.size(); ++k) {
-    const std::uint64_t key = make_key(table, cands, k, salt);
-    if (key != kNoKey) r.keys.push_back(key);
-  }
+  rank_candidates(table, cands, rng_(), r.keys);
 }
 
 // Sorts the next K keys of the ranking (division sort).
@@ -230,15 +229,15 @@ bool Generator::plan_division_sort(int i, const CandidateView& cands, std::size_
   const std::uint64_t salt = rng_();
   for (std::size_t pos = 0; pos < r.keys.size();) {
     if (r.sorted <= pos) extend_ranking(r);
-    // Complete the group (equal distance and moves) of keys[pos], then shuffle it.
+    // Complete the group (equal distance and moves) of keys[pos], then try it in a fresh random order.
     const std::uint64_t group = group_of(r.keys[pos]);
     while (r.sorted < r.keys.size() && group_of(r.keys[r.sorted - 1]) == group) extend_ranking(r);
     std::size_t end = pos + 1;
     while (end < r.sorted && group_of(r.keys[end]) == group) ++end;
-    for (std::size_t q = pos; q + 1 < end; ++q) {
-      std::swap(r.keys[q], r.keys[q + mix64(salt + q) % (end - q)]);
-    }
+    // Fisher-Yates one draw at a time: the group is shuffled only as far as
+    // it is tried (usually its first candidate is taken).
     for (std::size_t q = pos; q < end; ++q) {
+      if (q + 1 < end) std::swap(r.keys[q], r.keys[q + below(mix64(salt + q), end - q)]);
       if (try_candidate(i, cands, r.keys[q], memo)) return true;
       if (aborted_) return false;
     }

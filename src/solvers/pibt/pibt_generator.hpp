@@ -93,7 +93,10 @@ class Generator {
   bool path_is_free(int i, const CandidateView& cands, std::size_t k, std::size_t memo);
   bool commit(int i);
   bool inherit(int i);
-  std::uint64_t make_key(DistanceTable& table, const CandidateView& cands, std::size_t k, std::uint64_t salt);
+  // Appends the sort key of every candidate that can reach the goal: one
+  // distance lookup per distinct last state.
+  void rank_candidates(DistanceTable& table, const CandidateView& cands, std::uint64_t salt,
+                       std::vector<std::uint64_t>& keys);
 
   // Division sort state of one agent: keys of its candidates from `start`,
   // sorted in [0, sorted) and not smaller than that prefix beyond it.
@@ -129,6 +132,7 @@ class Generator {
   std::vector<std::uint8_t> has_fixed_;
   std::vector<std::uint64_t> keys_;  // full sort: stack of keys of the active calls
   std::vector<Ranking> rankings_;    // division sort: per agent
+  std::vector<std::uint16_t> last_distance_;  // rank_candidates: per distinct last state
   // Per active call, the collision status of each candidate-tree node (0
   // unknown, 1 free, 2 collides): the reservations are the same for every
   // candidate of one call, since a failed candidate undoes its subtree.
