@@ -2,7 +2,8 @@
 //  - CandidateEnumeration: candidate horizon paths of 512 start states
 //    (fresh cache each iteration), with and without pruning.
 //  - GeneratorCall: one PIBT-for-MAWPF call from a configuration reached
-//    after 40 rolling-horizon steps (warm caches), 200 agents.
+//    after 40 rolling-horizon steps (warm caches), 200 agents on
+//    random-64-64-20 and 2,000 on warehouse-20-40-10-2-2.
 //  - LacamSolve: a whole LaCAM run, 200 agents on random-64-64-20.
 #include <benchmark/benchmark.h>
 
@@ -42,9 +43,9 @@ void BM_CandidateEnumeration(benchmark::State& state) {
 }
 BENCHMARK(BM_CandidateEnumeration)->Args({6, 1})->Args({6, 0})->Args({4, 1})->Unit(benchmark::kMillisecond);
 
-void BM_GeneratorCall(benchmark::State& state) {
-  const mawpf::Instance instance = mawpf::generate_instance(map("random-64-64-20"), 200, mawpf::ModelParams{}, 1);
-  mawpf::DistanceTables dist(instance);
+void BM_GeneratorCall(benchmark::State& state, const std::string& map_name, int agents, int exact_radius) {
+  const mawpf::Instance instance = mawpf::generate_instance(map(map_name), agents, mawpf::ModelParams{}, 1);
+  mawpf::DistanceTables dist(instance, exact_radius);
   const mawpf::PibtParams params;
   mawpf::pibt::Generator generator(instance, dist, params, 1);
   std::vector<float> priorities = mawpf::pibt::initial_priorities(instance, dist);
@@ -62,7 +63,12 @@ void BM_GeneratorCall(benchmark::State& state) {
   state.counters["pibt_calls"] = benchmark::Counter(
       static_cast<double>(generator.stats().pibt_calls - calls_before), benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_GeneratorCall)->Unit(benchmark::kMicrosecond);
+// 200 agents with exact tables; 2,000 on the warehouse with capped ones (R = 16,
+// the auto rule's choice there), in the dense first steps of issue 12's target.
+BENCHMARK_CAPTURE(BM_GeneratorCall, random_64_64_20_200, std::string("random-64-64-20"), 200, 0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_GeneratorCall, warehouse_20_40_2000_r16, std::string("warehouse-20-40-10-2-2"), 2000, 16)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_LacamSolve(benchmark::State& state) {
   const mawpf::Instance instance =

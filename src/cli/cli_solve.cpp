@@ -1,4 +1,5 @@
 // `mawpf solve`: read map and scenario, run a solver, write the result file.
+#include <bit>
 #include <iostream>
 #include <numeric>
 #include <memory>
@@ -26,7 +27,8 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   auto bind = [&](CLI::Option* opt, std::set<std::string> solvers) { f.solver_flags.push_back({opt, solvers}); };
   app.add_option("--exact-radius", f.params.tables.exact_radius,
                  "distance tables exact up to this many steps from the goal, estimated beyond (0: exact; "
-                 "-1: " + std::to_string(f.params.tables.auto_radius) + " when agents x states > 2^29, else exact)")
+                 "-1: " + std::to_string(f.params.tables.auto_radius) + " when agents x states > 2^" +
+                     std::to_string(std::countr_zero(f.params.tables.auto_work)) + ", else exact)")
       ->capture_default_str()
       ->transform(strict_int(-1, 0xFFFE));
   bind(app.add_flag("--pp-restarts", f.params.pp.restarts,

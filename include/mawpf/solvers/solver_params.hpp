@@ -128,9 +128,13 @@ struct TableParams {
   // (2 bytes per state of the state graph per agent); R > 0 = exact up to R
   // steps from the goal, an estimate beyond (the scalable heuristic of large
   // fleets); -1 = auto: R = auto_radius once agents x states exceed auto_work.
+  // 2^27: about 216 agents on warehouse-20-40-10-2-2 (620,096 states), where
+  // exact tables take 1.8 s of a 10 s budget on this VM and 3x that on a
+  // slower one; 2,500 agents on random-64-64-20, where the estimate costs
+  // plan quality (docs/decisions.md).
   int exact_radius = -1;
   int auto_radius = 16;
-  std::size_t auto_work = std::size_t{1} << 29;
+  std::size_t auto_work = std::size_t{1} << 27;
   // Share of the time left after the tables that the A* for exact c*_i
   // (capped tables) may take before the search starts; agents not done by
   // then count in soc_lb with a lower bound (soc_lb_exact=0). On a

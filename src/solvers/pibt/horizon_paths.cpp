@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <tuple>
 
 namespace mawpf {
 
@@ -157,9 +156,11 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
       }
     }
   }
+  index_distinct_lasts(scratch);
   // Cells relative to the start, so that starts with the same window share the set.
   for (auto& node : scratch.nodes) node.state.cell -= start.cell;
   for (auto& first : scratch.firsts) first.cell -= start.cell;
+  for (auto& last : scratch.lasts) last.cell -= start.cell;
   // Copy into exactly sized vectors (the scratch ones grew geometrically).
   auto set = std::make_unique<CandidateSet>();
   set->horizon = horizon_;
@@ -169,27 +170,33 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   set->moves.assign(scratch.moves.begin(), scratch.moves.end());
   set->first_of.assign(scratch.first_of.begin(), scratch.first_of.end());
   set->firsts.assign(scratch.firsts.begin(), scratch.firsts.end());
-  index_distinct_lasts(*set);
+  set->last_of.assign(scratch.last_of.begin(), scratch.last_of.end());
+  set->lasts.assign(scratch.lasts.begin(), scratch.lasts.end());
   return set;
 }
 
+// Before the cells become relative: the stamps are per absolute state index.
 void HorizonPaths::index_distinct_lasts(CandidateSet& set) {
-  const auto key = [](const AgentState& s) {
-    return std::tuple(s.cell, s.heading, s.speed);
-  };
-  std::vector<std::pair<std::tuple<int, int, int>, std::uint32_t>> by_state;
-  by_state.reserve(set.size());
-  for (std::size_t k = 0; k < set.size(); ++k) {
-    by_state.emplace_back(key(set.nodes[set.leaf[k]].state), static_cast<std::uint32_t>(k));
-  }
-  std::sort(by_state.begin(), by_state.end());
-  set.last_of.assign(set.size(), 0);
+  next_stamp();
+  set.last_of.resize(set.size());
   set.lasts.clear();
-  for (std::size_t q = 0; q < by_state.size(); ++q) {
-    if (q == 0 || by_state[q].first != by_state[q - 1].first) set.lasts.push_back(set.nodes[set.leaf[by_state[q].second]].state);
-    set.last_of[by_state[q].second] = static_cast<std::uint32_t>(set.lasts.size() - 1);
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    const AgentState& last = set.nodes[set.leaf[k]].state;
+    const std::uint32_t s = model_->index(last);
+    if (stamp_[s] != layer_stamp_) {
+      stamp_[s] = layer_stamp_;
+      slot_[s] = static_cast<std::uint32_t>(set.lasts.size());
+      set.lasts.push_back(last);
+    }
+    set.last_of[k] = slot_[s];
   }
-  set.lasts.shrink_to_fit();
+}
+
+void HorizonPaths::next_stamp() {
+  if (++layer_stamp_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    layer_stamp_ = 1;
+  }
 }
 
 std::uint32_t HorizonPaths::add_node(CandidateSet& set, std::uint32_t state, std::uint32_t parent) {
@@ -228,10 +235,7 @@ void HorizonPaths::best_paths(CandidateSet& set, std::uint32_t start, std::uint3
   labels_.push_back(Label{first, changed, changed});
   std::size_t layer_begin = 0;
   for (int depth = 1; depth < horizon_; ++depth) {
-    if (++layer_stamp_ == 0) {
-      std::fill(stamp_.begin(), stamp_.end(), 0);
-      layer_stamp_ = 1;
-    }
+    next_stamp();
     const std::size_t layer_end = labels_.size();
     for (std::size_t k = layer_begin; k < layer_end; ++k) {
       const Label cur = labels_[k];

@@ -138,7 +138,8 @@ class HorizonPaths {
   void best_paths(CandidateSet& set, std::uint32_t start, std::uint32_t first);
   std::uint32_t add_node(CandidateSet& set, std::uint32_t state, std::uint32_t parent);
   void add_leaf(CandidateSet& set, std::uint32_t node, int moves);
-  static void index_distinct_lasts(CandidateSet& set);
+  void index_distinct_lasts(CandidateSet& set);
+  void next_stamp();  // a fresh stamp for slot_/stamp_
   // Windows wider than this are not compared (long horizons, high speeds):
   // every cell is then its own class.
   static constexpr int kMaxSharedReach = 24;
