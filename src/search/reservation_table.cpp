@@ -8,10 +8,17 @@ ReservationTable::ReservationTable(const MotionModel& model)
     : model_(&model),
       rule_(model.params()),
       holds_(static_cast<std::size_t>(model.grid().num_cells())),
-      last_step_plus_one_(static_cast<std::size_t>(model.grid().num_cells())) {}
+      last_step_plus_one_(static_cast<std::size_t>(model.grid().num_cells())),
+      num_cells_(model.grid().num_cells()) {
+  const std::size_t steps = kDenseBytes / (sizeof(CellSlots) * std::max(1, num_cells_));
+  // A few dense steps would not pay for the branch: large maps use the hash map only.
+  dense_steps_ = steps < 16 ? 0 : static_cast<int>(std::min<std::size_t>(steps, 1 << 20));
+}
 
 void ReservationTable::clear() {
   slots_.clear();
+  std::fill(dense_.begin(), dense_.end(), CellSlots{});
+  dense_entries_ = 0;
   holds_.fill_zero();
   last_step_plus_one_.fill_zero();
   entries_per_step_.clear();
@@ -21,24 +28,42 @@ void ReservationTable::clear() {
 const ReservationTable::CellSlots* ReservationTable::find(int t, int cell) const {
   // Most queries are past a cell's last use: answer those without hashing.
   if (t > last_step(cell)) return nullptr;
+  if (t < dense_steps_) {
+    // last_step(cell) >= t, so row t exists.
+    const CellSlots& cs = dense_[static_cast<std::size_t>(t) * num_cells_ + cell];
+    return cs.empty() ? nullptr : &cs;
+  }
   const auto it = slots_.find(key(t, cell));
   return it == slots_.end() ? nullptr : &it->second;
 }
 
+ReservationTable::CellSlots& ReservationTable::slot_for_update(int t, int cell) {
+  if (t >= dense_steps_) return slots_[key(t, cell)];
+  const std::size_t need = (static_cast<std::size_t>(t) + 1) * num_cells_;
+  if (dense_.size() < need) dense_.resize(need);
+  return dense_[static_cast<std::size_t>(t) * num_cells_ + cell];
+}
+
 void ReservationTable::update_slot(int agent, int t, int cell, bool claimed, int delta) {
-  const std::uint64_t k = key(t, cell);
-  CellSlots& cs = slots_[k];
+  CellSlots& cs = slot_for_update(t, cell);
+  const bool was_empty = cs.empty();
   Slot& slot = claimed ? cs.claimed : cs.departed;
   slot.count += delta;
   slot.agent_sum += static_cast<std::int64_t>(delta) * agent;
   if (static_cast<int>(entries_per_step_.size()) <= t) entries_per_step_.resize(t + 1, 0);
   entries_per_step_[t] += delta;
+  const bool dense = t < dense_steps_;
   if (delta > 0) {
+    if (dense && was_empty) ++dense_entries_;
     set_last_step(cell, std::max(last_step(cell), t));
     return;
   }
   if (!cs.empty()) return;
-  slots_.erase(k);
+  if (dense) {
+    --dense_entries_;
+  } else {
+    slots_.erase(key(t, cell));
+  }
   // The cell's last use may have been this slot: look further back for one.
   if (last_step(cell) == t) {
     int s = t - 1;

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <optional>
 #include <vector>
 
+#include "mawpf/util/zeroed_array.hpp"
 #include "search/flat_hash_map.hpp"
 
 namespace mawpf {
@@ -45,10 +46,44 @@ struct Seen {
   bool closed;
 };
 
+struct DenseSeen {  // all zero = never seen (a ZeroedArray element)
+  std::uint32_t stamp;
+  Seen seen;
+};
+
+}  // namespace
+
+struct AStarWorkspace::Buffers {
+  std::vector<Node> nodes;
+  std::vector<OpenEntry> open;  // a binary heap by OpenOrder
+  // Dense seen set: (layer, state) -> entry, valid when its stamp is this
+  // search's generation. Beyond kDenseLimit entries the search uses a hash map.
+  static constexpr std::size_t kDenseLimit = std::size_t{1} << 24;
+  ZeroedArray<DenseSeen> dense;
+  std::uint32_t generation = 0;
+  // Starts a search needing `size` dense entries; false: use the hash map.
+  bool start(std::size_t size) {
+    nodes.clear();
+    open.clear();
+    if (size > kDenseLimit) return false;
+    if (size > dense.size() || generation == ~std::uint32_t{0}) {
+      dense = ZeroedArray<DenseSeen>(std::max(size, std::min(kDenseLimit, 2 * dense.size())));
+      generation = 0;
+    }
+    ++generation;
+    return true;
+  }
+};
+
+AStarWorkspace::AStarWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+AStarWorkspace::~AStarWorkspace() = default;
+
+namespace {
+
 class Search {
  public:
   Search(const MotionModel& model, DistanceTable& to_goal, const ReservationTable& table, int agent,
-         const Deadline& deadline, const AStarLimits& limits)
+         const Deadline& deadline, const AStarLimits& limits, AStarWorkspace::Buffers& buffers)
       : model_(model),
         to_goal_(to_goal),
         table_(table),
@@ -61,7 +96,13 @@ class Search {
         weight16_(static_cast<int>(std::lround(std::max(1.0, limits.weight) * 16))),
         wait_jumps_(limits.wait_jumps),
         max_expansions_(limits.max_expansions > 0 ? limits.max_expansions
-                                                  : std::numeric_limits<std::int64_t>::max()) {}
+                                                  : std::numeric_limits<std::int64_t>::max()),
+        nodes_(buffers.nodes),
+        open_(buffers.open),
+        buffers_(buffers),
+        dense_(buffers.start(model.num_states() * (static_cast<std::size_t>(t_static_) + 1))) {
+    if (!dense_) seen_.emplace();
+  }
 
   AStarResult run(const AgentState& start);
 
@@ -70,6 +111,29 @@ class Search {
     const auto layer = static_cast<std::uint64_t>(std::min(t, t_static_));
     return static_cast<std::uint64_t>(model_.index(s)) * (static_cast<std::uint64_t>(t_static_) + 1) +
            layer;
+  }
+  std::size_t dense_index(const AgentState& s, int t) const {
+    return static_cast<std::size_t>(std::min(t, t_static_)) * model_.num_states() + model_.index(s);
+  }
+  // The seen entry of (s, t), inserted with g = t if absent; second = inserted.
+  std::pair<Seen*, bool> seen_try_emplace(const AgentState& s, int t) {
+    if (!dense_) return seen_->try_emplace(key(s, t), Seen{t, false});
+    DenseSeen& d = buffers_.dense[dense_index(s, t)];
+    if (d.stamp == buffers_.generation) return {&d.seen, false};
+    d = DenseSeen{buffers_.generation, Seen{t, false}};
+    return {&d.seen, true};
+  }
+  Seen& seen_at(const AgentState& s, int t) {
+    if (!dense_) return seen_->at(key(s, t));
+    return buffers_.dense[dense_index(s, t)].seen;
+  }
+  void open_push(const OpenEntry& e) {
+    open_.push_back(e);
+    std::push_heap(open_.begin(), open_.end(), OpenOrder{});
+  }
+  void open_pop() {
+    std::pop_heap(open_.begin(), open_.end(), OpenOrder{});
+    open_.pop_back();
   }
   // f = max(g + h, hold time): the agent cannot finish before its hold time,
   // and this keeps the heuristic consistent.
@@ -97,16 +161,18 @@ class Search {
   const int weight16_;
   const bool wait_jumps_;
   const std::int64_t max_expansions_;
-  std::vector<Node> nodes_;
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
-  FlatHashMap<Seen> seen_;
+  std::vector<Node>& nodes_;
+  std::vector<OpenEntry>& open_;
+  AStarWorkspace::Buffers& buffers_;
+  const bool dense_;
+  std::optional<FlatHashMap<Seen>> seen_;  // when !dense_
   AStarResult result_;
 };
 
 void Search::push(const AgentState& s, int t, int parent, int h, bool plateau) {
   // Paths through this node cost at least f: none of them is wanted.
   if (weight16_ != 16 && f_value(t, h) > max_cost_) return;
-  const auto [seen, inserted] = seen_.try_emplace(key(s, t), Seen{t, false});
+  const auto [seen, inserted] = seen_try_emplace(s, t);
   if (!inserted) {
     // Only merged layers (t >= T_static) can be reached again with a smaller g.
     if (seen->closed || seen->g <= t) return;
@@ -115,7 +181,7 @@ void Search::push(const AgentState& s, int t, int parent, int h, bool plateau) {
   nodes_.push_back(Node{s, t, parent});
   const std::int32_t order =
       plateau ? std::min(priority(t, h), priority(hold_time_, 0)) : priority(t, h);
-  open_.push(OpenEntry{order, h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
+  open_push(OpenEntry{order, h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
   ++result_.generated;
 }
 
@@ -166,12 +232,12 @@ AStarResult Search::run(const AgentState& start) {
   if (h0 == DistanceTable::kUnreachable || hold_time_ == ReservationTable::kNever) return result_;
   push(start, 0, -1, h0);
   while (!open_.empty()) {
-    const OpenEntry top = open_.top();
+    const OpenEntry top = open_.front();
     // f is a lower bound on the cost of every path left.
     if ((weight16_ == 16 && top.f > max_cost_) || result_.expansions >= max_expansions_) break;
-    open_.pop();
+    open_pop();
     const Node& node = nodes_[top.node];
-    Seen& seen = seen_.at(key(node.state, node.t));
+    Seen& seen = seen_at(node.state, node.t);
     if (seen.closed || seen.g < node.t) continue;  // stale entry
     seen.closed = true;
     if ((++result_.expansions & 1023) == 0 && deadline_.expired()) {
@@ -193,9 +259,14 @@ AStarResult Search::run(const AgentState& start) {
 
 AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
                              const ReservationTable& table, int agent, const AgentState& start,
-                             const Deadline& deadline, const AStarLimits& limits) {
+                             const Deadline& deadline, const AStarLimits& limits,
+                             AStarWorkspace* workspace) {
   if (deadline.expired()) return AStarResult{AStarStatus::kTimeout, {}, 0, 0};
-  return Search(model, to_goal, table, agent, deadline, limits).run(start);
+  if (workspace == nullptr) {
+    AStarWorkspace local;
+    return Search(model, to_goal, table, agent, deadline, limits, local.buffers()).run(start);
+  }
+  return Search(model, to_goal, table, agent, deadline, limits, workspace->buffers()).run(start);
 }
 
 }  // namespace mawpf

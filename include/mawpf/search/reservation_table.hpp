@@ -9,8 +9,11 @@
 // at T_j an agent holds its goal cell forever ("goal-hold"): it claims that
 // cell at every step t >= T_j.
 //
-// Storage is a hash map keyed by (t, cell), so memory grows with the reserved
-// cells, not with horizon x map size. Each slot keeps a count and the sum of
+// Storage: the first steps of a small map (dense_steps(): as many as fit in
+// kDenseBytes) in a dense (t, cell) array, the rest in a hash map keyed by
+// (t, cell), so memory grows with the reserved cells, not with horizon x map
+// size. Why dense: a hash lookup per generated node was 18% of LaCAM
+// --anytime's refinement time on empty-32-32 (perf). Each slot keeps a count and the sum of
 // the agent ids: when the count is 1 the sum is the owner, which is all a
 // query needs to tell "another agent" from "this agent". Several agents may
 // reserve the same slot (soft planners such as LNS2 do); queries then stay
@@ -65,7 +68,10 @@ class ReservationTable {
   // Last step with any reservation or goal-hold start; -1 when empty. From
   // step max_time() + 1 on, the table is the same at every step.
   int max_time() const;
-  std::size_t num_entries() const { return slots_.size(); }
+  std::size_t num_entries() const { return slots_.size() + dense_entries_; }
+  // Steps kept in the dense array (0 on a large map).
+  int dense_steps() const { return dense_steps_; }
+  static constexpr std::size_t kDenseBytes = std::size_t{32} << 20;
 
  private:
   // Count and id-sum of the agents using one (t, cell) in one role.
@@ -97,6 +103,7 @@ class ReservationTable {
   }
 
   const CellSlots* find(int t, int cell) const;
+  CellSlots& slot_for_update(int t, int cell);
   // Adds `delta` (+1 or -1) of `agent` to every slot of one step.
   void update_step(int agent, int t, const AgentState& from, const AgentState& to, int delta);
   void update_slot(int agent, int t, int cell, bool claimed, int delta);
@@ -108,7 +115,11 @@ class ReservationTable {
 
   const MotionModel* model_;
   CollisionRule rule_;
-  std::unordered_map<std::uint64_t, CellSlots, KeyHash> slots_;
+  std::unordered_map<std::uint64_t, CellSlots, KeyHash> slots_;  // steps >= dense_steps_
+  int num_cells_;
+  int dense_steps_;
+  std::vector<CellSlots> dense_;  // [t * num_cells_ + cell] for t < dense_steps_, grown on use
+  std::size_t dense_entries_ = 0;  // non-empty CellSlots in dense_
   // Per cell, zero pages until used (util/zeroed_array.hpp): no per-cell
   // writes before the first deadline check on a 1,000 x 1,000 map.
   ZeroedArray<Hold> holds_;

@@ -10,6 +10,7 @@
 // reservations no longer change with t, so nodes with t >= T_static are merged
 // per state. A goal that cannot be reached thus ends the search with kNoPath.
 #include <cstdint>
+#include <memory>
 
 #include "mawpf/util/deadline.hpp"
 #include "mawpf/search/distance_table.hpp"
@@ -49,8 +50,28 @@ struct AStarLimits {
   // uses any more is one node up to t = hold time - h); off: one node per step.
   bool wait_jumps = false;
 };
+
+// Buffers that a caller running many searches (LaCAM --anytime's refinement:
+// thousands per second) keeps between them: the node list, the open list and
+// the seen set, which is a dense array of (state, layer) with generation
+// stamps when that array is small enough, so that no search allocates, grows
+// a hash map or clears memory. Same results with or without it.
+class AStarWorkspace {
+ public:
+  AStarWorkspace();
+  ~AStarWorkspace();
+  AStarWorkspace(const AStarWorkspace&) = delete;
+  AStarWorkspace& operator=(const AStarWorkspace&) = delete;
+  struct Buffers;  // private to space_time_astar.cpp
+  Buffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
+};
+
 AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
                              const ReservationTable& table, int agent, const AgentState& start,
-                             const Deadline& deadline, const AStarLimits& limits = {});
+                             const Deadline& deadline, const AStarLimits& limits = {},
+                             AStarWorkspace* workspace = nullptr);
 
 }  // namespace mawpf

@@ -159,7 +159,7 @@ bool Refiner::replan(const std::vector<int>& order, long long old_soc, const Dea
     const AStarLimits limits{static_cast<int>(budget), max_expansions_ * factor, weight_,
                              wait_jumps_};
     AStarResult r = space_time_astar(*instance_.model, tables_.agent(a), table_, a,
-                                     instance_.starts[a], deadline, limits);
+                                     instance_.starts[a], deadline, limits, &workspace_);
     expansions_ += r.expansions;
     if (max_expansions_ > 0 && r.expansions >= limits.max_expansions) hit_cap_ = true;
     if (r.status != AStarStatus::kFound) return false;

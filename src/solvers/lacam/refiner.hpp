@@ -22,6 +22,7 @@
 #include "mawpf/model/instance.hpp"
 #include "mawpf/search/distance_table.hpp"
 #include "mawpf/search/reservation_table.hpp"
+#include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/solver_params.hpp"
 #include "mawpf/util/deadline.hpp"
 #include "solvers/lns2/collision_graph.hpp"
@@ -79,6 +80,7 @@ class Refiner {
   const double anneal_;
 
   ReservationTable table_;
+  AStarWorkspace workspace_;  // the replanning searches' buffers, kept between them
   PathPool pool_;
   CollisionGraph graph_;  // empty: refinement keeps plans collision-free
   std::mt19937_64 rng_;
