@@ -40,6 +40,61 @@ struct OpenOrder {
   }
 };
 
+// The open list: one binary heap by OpenOrder, or, when every priority lies
+// in [0, max_priority] with max_priority < kMaxBuckets (weighted searches with
+// a cost bound: LaCAM --anytime's refinement), one small heap per priority
+// value. Same pop order (OpenOrder is a total order); why: the one big heap's
+// sift-down was about 20% of the refinement's time (perf, empty-32-32).
+class OpenList {
+ public:
+  static constexpr int kMaxBuckets = 1 << 16;
+  // Empties the list; max_priority < 0 or >= kMaxBuckets: one heap.
+  void start(int max_priority) {
+    heap_.clear();
+    for (int b : touched_) buckets_[b].clear();
+    touched_.clear();
+    size_ = 0;
+    bucketed_ = max_priority >= 0 && max_priority < kMaxBuckets;
+    if (bucketed_ && static_cast<int>(buckets_.size()) <= max_priority) buckets_.resize(max_priority + 1);
+    min_ = bucketed_ ? max_priority : 0;
+  }
+  bool empty() const { return size_ == 0; }
+  void push(const OpenEntry& e) {
+    ++size_;
+    if (!bucketed_) {
+      heap_.push_back(e);
+      std::push_heap(heap_.begin(), heap_.end(), OpenOrder{});
+      return;
+    }
+    std::vector<OpenEntry>& b = buckets_[e.f];
+    if (b.empty()) touched_.push_back(e.f);
+    b.push_back(e);
+    std::push_heap(b.begin(), b.end(), OpenOrder{});
+    min_ = std::min(min_, static_cast<int>(e.f));
+  }
+  // The least entry; the list must not be empty.
+  const OpenEntry& top() {
+    if (!bucketed_) return heap_.front();
+    while (buckets_[min_].empty()) ++min_;
+    return buckets_[min_].front();
+  }
+  void pop() {
+    --size_;
+    if (bucketed_) top();  // moves min_ to the least non-empty bucket
+    std::vector<OpenEntry>& h = bucketed_ ? buckets_[min_] : heap_;
+    std::pop_heap(h.begin(), h.end(), OpenOrder{});
+    h.pop_back();
+  }
+
+ private:
+  std::vector<OpenEntry> heap_;
+  std::vector<std::vector<OpenEntry>> buckets_;
+  std::vector<int> touched_;  // buckets that got an entry since start()
+  bool bucketed_ = false;
+  int min_ = 0;  // no entry in a bucket below
+  std::size_t size_ = 0;
+};
+
 // Best g seen for a (state, capped t) key, and whether it was expanded.
 struct Seen {
   std::int32_t g;
@@ -55,7 +110,7 @@ struct DenseSeen {  // all zero = never seen (a ZeroedArray element)
 
 struct AStarWorkspace::Buffers {
   std::vector<Node> nodes;
-  std::vector<OpenEntry> open;  // a binary heap by OpenOrder
+  OpenList open;
   // Dense seen set: (layer, state) -> entry, valid when its stamp is this
   // search's generation. Beyond kDenseLimit entries the search uses a hash map.
   static constexpr std::size_t kDenseLimit = std::size_t{1} << 24;
@@ -64,7 +119,6 @@ struct AStarWorkspace::Buffers {
   // Starts a search needing `size` dense entries; false: use the hash map.
   bool start(std::size_t size) {
     nodes.clear();
-    open.clear();
     if (size > kDenseLimit) return false;
     if (size > dense.size() || generation == ~std::uint32_t{0}) {
       dense = ZeroedArray<DenseSeen>(std::max(size, std::min(kDenseLimit, 2 * dense.size())));
@@ -102,6 +156,11 @@ class Search {
         buffers_(buffers),
         dense_(buffers.start(model.num_states() * (static_cast<std::size_t>(t_static_) + 1))) {
     if (!dense_) seen_.emplace();
+    // Weighted, nodes with f > max_cost are never pushed, so every priority
+    // is at most w * max_cost (in 1/16 steps).
+    const bool bounded = weight16_ != 16 && limits.max_cost >= 0 &&
+                         limits.max_cost < OpenList::kMaxBuckets / weight16_;
+    open_.start(bounded ? weight16_ * limits.max_cost : -1);
   }
 
   AStarResult run(const AgentState& start);
@@ -126,14 +185,6 @@ class Search {
   Seen& seen_at(const AgentState& s, int t) {
     if (!dense_) return seen_->at(key(s, t));
     return buffers_.dense[dense_index(s, t)].seen;
-  }
-  void open_push(const OpenEntry& e) {
-    open_.push_back(e);
-    std::push_heap(open_.begin(), open_.end(), OpenOrder{});
-  }
-  void open_pop() {
-    std::pop_heap(open_.begin(), open_.end(), OpenOrder{});
-    open_.pop_back();
   }
   // f = max(g + h, hold time): the agent cannot finish before its hold time,
   // and this keeps the heuristic consistent.
@@ -162,7 +213,7 @@ class Search {
   const bool wait_jumps_;
   const std::int64_t max_expansions_;
   std::vector<Node>& nodes_;
-  std::vector<OpenEntry>& open_;
+  OpenList& open_;
   AStarWorkspace::Buffers& buffers_;
   const bool dense_;
   std::optional<FlatHashMap<Seen>> seen_;  // when !dense_
@@ -181,7 +232,7 @@ void Search::push(const AgentState& s, int t, int parent, int h, bool plateau) {
   nodes_.push_back(Node{s, t, parent});
   const std::int32_t order =
       plateau ? std::min(priority(t, h), priority(hold_time_, 0)) : priority(t, h);
-  open_push(OpenEntry{order, h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
+  open_.push(OpenEntry{order, h, t, static_cast<std::int32_t>(nodes_.size() - 1)});
   ++result_.generated;
 }
 
@@ -232,10 +283,10 @@ AStarResult Search::run(const AgentState& start) {
   if (h0 == DistanceTable::kUnreachable || hold_time_ == ReservationTable::kNever) return result_;
   push(start, 0, -1, h0);
   while (!open_.empty()) {
-    const OpenEntry top = open_.front();
+    const OpenEntry top = open_.top();
     // f is a lower bound on the cost of every path left.
     if ((weight16_ == 16 && top.f > max_cost_) || result_.expansions >= max_expansions_) break;
-    open_pop();
+    open_.pop();
     const Node& node = nodes_[top.node];
     Seen& seen = seen_at(node.state, node.t);
     if (seen.closed || seen.g < node.t) continue;  // stale entry

@@ -208,6 +208,7 @@ bool Refiner::step(const Deadline& deadline) {
   portable_shuffle(order, rng_);
   std::swap(*std::find(order.begin(), order.end(), seed_), order.front());
   hit_cap_ = false;
+  const std::int64_t expansions_before = expansions_;
   const long long allow = allowed_increase();
   bool complete = replan(order, old_soc + allow, deadline, new_soc);
   // A goal neighbourhood can hinge on the order: an agent whose goal lies
@@ -223,6 +224,7 @@ bool Refiner::step(const Deadline& deadline) {
   }
   capped_[seed_] = hit_cap_ ? capped_[seed_] + 1 : 0;
   const bool accept = complete && new_soc <= old_soc + allow;
+  if (!accept) wasted_expansions_ += expansions_ - expansions_before;
   if (accept && new_soc > old_soc) {
     keep_best(agents, old_paths);
     ++worsenings_;

@@ -51,6 +51,8 @@ class Refiner {
   long long improvements() const { return improvements_; }
   long long worsenings() const { return worsenings_; }  // accepted, SoC grew
   std::int64_t expansions() const { return expansions_; }
+  // Expansions spent in iterations that were not accepted (failed or too costly).
+  std::int64_t wasted_expansions() const { return wasted_expansions_; }
   std::string weights() const { return selector_.describe(); }
 
  private:
@@ -97,7 +99,7 @@ class Refiner {
   std::vector<Path> best_paths_;  // the best plan when !at_best_
   bool optimal_ = false;
   long long iterations_ = 0, improvements_ = 0, worsenings_ = 0;
-  std::int64_t expansions_ = 0;
+  std::int64_t expansions_ = 0, wasted_expansions_ = 0;
 };
 
 }  // namespace mawpf::lacam
