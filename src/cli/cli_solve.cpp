@@ -96,6 +96,20 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->transform(strict_double(0.0, 1000.0)),
        {"lacam"});
+  bind(app.add_option("--refine-size-levels", f.params.lacam.refine_size_levels,
+                      "lacam --anytime: neighbourhood sizes N*2^k (k < levels) chosen adaptively (1: N only)")
+           ->capture_default_str()
+           ->transform(strict_int(1, 8)),
+       {"lacam"});
+  bind(app.add_option("--refine-kind-share", f.params.lacam.refine_kind_share,
+                      "lacam --anytime: least probability of each neighbourhood kind (0: by weight only)")
+           ->capture_default_str()
+           ->transform(strict_double(0.0, 0.25)),
+       {"lacam"});
+  bind(app.add_option("--refine-repeat-seed", f.params.lacam.refine_repeat_seed,
+                      "lacam --anytime: after a gain, the same seed again (1) or the next delayed agent (0)")
+           ->capture_default_str(),
+       {"lacam"});
   bind(app.add_option("--refine-weight", f.params.lacam.refine_weight,
                       "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
            ->capture_default_str()

@@ -75,6 +75,9 @@ struct LacamParams {
   // the anytime phase's time is at most this (refinement gets the rest).
   double star_share = 0.1;
   int refine_neighbor_size = 2;   // agents replanned per refinement iteration (2 > 4 > 8 measured)
+  // Sizes N * 2^k (k < levels) chosen per iteration by adaptive weights (SoC
+  // gained per 1,000 expansions); 1: always refine_neighbor_size.
+  int refine_size_levels = 1;
   // Expansions of one replanning search before it gives up (0: none). Where
   // another agent crosses a goal late, the hold time flattens f and proving a
   // path optimal means expanding the whole space-time volume before it.
@@ -92,6 +95,8 @@ struct LacamParams {
   // best plan is kept aside, so a worse current plan is never returned.
   double refine_anneal = 0.5;
   double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
+  double refine_kind_share = 0.0;  // least probability of each neighbourhood kind
+  bool refine_repeat_seed = false;  // a seed whose neighbourhood gained is the next seed too
   double refine_decay = 0.01;
 };
 

@@ -45,6 +45,11 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
   // every round runs both, so that the run is reproducible.
   const bool by_time = params.anytime_iterations <= 0;
   double star_ms = 0, refine_ms = 0;
+  // The best SoC at every kExpansionMark refinement expansions: a curve over
+  // work instead of time, for comparisons on a loaded machine.
+  constexpr std::int64_t kExpansionMark = 5'000'000;
+  std::int64_t next_mark = kExpansionMark;
+  std::string work_curve;
   while (!deadline.expired() && (by_time || rounds < params.anytime_iterations)) {
     const bool star_turn = !by_time || refine_done_or_absent(refiner) ||
                            star_ms <= params.star_share * (star_ms + refine_ms);
@@ -70,6 +75,10 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
         sample();
       }
       refine_ms += deadline.elapsed_ms() - t0;
+      for (; refiner->expansions() >= next_mark; next_mark += kExpansionMark) {
+        work_curve += (work_curve.empty() ? "" : ";") + std::to_string(next_mark / 1'000'000) +
+                      "M:" + std::to_string(std::min(best, refiner->soc()));
+      }
     }
     ++rounds;
     if (star_done && refine_done_or_absent(refiner)) break;
@@ -86,6 +95,7 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
     stats.set("refine_expansions", static_cast<long long>(refiner->expansions()));
     stats.set("refine_wasted_expansions", static_cast<long long>(refiner->wasted_expansions()));
     stats.set("refine_weights", refiner->weights());
+    stats.set("soc_over_expansions", work_curve);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/solver.hpp"
@@ -24,13 +25,17 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
     : instance_(instance),
       tables_(tables),
       n_(instance.num_agents()),
-      size_(std::max(1, std::min(params.refine_neighbor_size, instance.num_agents()))),
+      base_size_(std::max(1, std::min(params.refine_neighbor_size, instance.num_agents()))),
+      size_(base_size_),
+      size_gain_(std::max(1, params.refine_size_levels), 1.0),
+      size_work_(std::max(1, params.refine_size_levels), 1000.0),
       max_expansions_(params.refine_max_expansions),
       slack_(params.refine_slack < 0 ? 1 << 20 : params.refine_slack),
       weight_(params.refine_weight),
       wait_jumps_(params.refine_wait_jumps),
       cap_growth_(std::max(1, params.refine_cap_growth)),
       anneal_(std::max(0.0, params.refine_anneal)),
+      repeat_seed_(params.refine_repeat_seed),
       table_(*instance.model),
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
@@ -40,6 +45,7 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
                 params.refine_reaction, params.refine_decay),
       tabu_(instance.num_agents(), 0),
       capped_(instance.num_agents(), 0) {
+  selector_.set_min_share(params.refine_kind_share);
   for (int i = 0; i < n_; ++i) distances_.push_back(tables_.get(i, instance.starts[i]));
 }
 
@@ -82,6 +88,8 @@ std::vector<Config> Refiner::plan() const {
 // cap still grows: otherwise it waits for every other delayed agent's turn
 // (long iterations on such plans) before the bigger cap is tried.
 int Refiner::pick_delayed_agent() {
+  // A seed that just gained may gain again with other partners.
+  if (repeat_seed_ && gained_ && seed_ >= 0 && costs_[seed_] > distances_[seed_]) return seed_;
   if (seed_ >= 0 && capped_[seed_] > 0 && capped_[seed_] <= kCapGrowthSteps &&
       costs_[seed_] - distances_[seed_] >= kHugeDelay) {
     return seed_;
@@ -187,7 +195,55 @@ void Refiner::keep_best(const std::vector<int>& agents, const std::vector<Path>&
   at_best_ = false;
 }
 
+std::string Refiner::weights() const {
+  std::string out = selector_.describe();
+  if (size_gain_.size() == 1) return out;
+  for (std::size_t k = 0; k < size_gain_.size(); ++k) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, ",size%d:%.3f", base_size_ << k, size_rate(k));
+    out += buffer;
+  }
+  return out;
+}
+
+// SoC gained per 1,000 expansions with size level k, from its decayed sums.
+double Refiner::size_rate(std::size_t k) const { return 1000.0 * size_gain_[k] / size_work_[k]; }
+
+// Roulette over the size levels by their gain rates, each level kept at a
+// tenth of the best rate at least (no draw with one level: the fixed-size
+// runs keep their random sequence).
+int Refiner::choose_size_level() {
+  if (size_gain_.size() == 1) return 0;
+  double best = 0;
+  for (std::size_t k = 0; k < size_gain_.size(); ++k) best = std::max(best, size_rate(k));
+  std::vector<double> w;
+  double sum = 0;
+  for (std::size_t k = 0; k < size_gain_.size(); ++k) {
+    w.push_back(std::max(size_rate(k), 0.1 * best) + 1e-12);
+    sum += w.back();
+  }
+  double r = uniform01(rng_) * sum;
+  for (std::size_t k = 0; k + 1 < w.size(); ++k) {
+    if (r < w[k]) return static_cast<int>(k);
+    r -= w[k];
+  }
+  return static_cast<int>(w.size()) - 1;
+}
+
+// The gain per expansion (deterministic, unlike time, and what an iteration
+// costs) as a ratio of exponentially decayed sums: gains are rare (one
+// iteration in 20 late on), so a per-iteration weight update as LNS2's
+// decays every size to its floor between two gains.
+void Refiner::update_size_weight(long long gain, std::int64_t expansions) {
+  if (size_gain_.size() == 1) return;
+  constexpr double kKeep = 0.995;  // per iteration of the same level
+  size_gain_[size_level_] = kKeep * size_gain_[size_level_] + static_cast<double>(std::max(0LL, gain));
+  size_work_[size_level_] = kKeep * size_work_[size_level_] + static_cast<double>(std::max<std::int64_t>(expansions, 1));
+}
+
 bool Refiner::step(const Deadline& deadline) {
+  size_level_ = choose_size_level();
+  size_ = std::min(n_, base_size_ << size_level_);
   const NeighborhoodKind kind = selector_.choose(rng_);
   const std::vector<int> agents = neighborhood(kind);
   if (agents.empty()) {
@@ -238,8 +294,10 @@ bool Refiner::step(const Deadline& deadline) {
     costs_[a] = path_cost(pool_.path(a));
   }
   if (accept) soc_ += new_soc - old_soc;
+  gained_ = accept && new_soc < old_soc;
   selector_.update(accept ? static_cast<double>(std::max(0LL, old_soc - new_soc)) : 0.0,
                    static_cast<int>(agents.size()));
+  update_size_weight(accept ? old_soc - new_soc : 0, expansions_ - expansions_before);
   ++iterations_;
   if (accept && new_soc < old_soc) ++improvements_;
   const bool better = soc_ < best_soc_;

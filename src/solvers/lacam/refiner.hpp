@@ -53,10 +53,14 @@ class Refiner {
   std::int64_t expansions() const { return expansions_; }
   // Expansions spent in iterations that were not accepted (failed or too costly).
   std::int64_t wasted_expansions() const { return wasted_expansions_; }
-  std::string weights() const { return selector_.describe(); }
+  // The neighbourhood kinds' weights, then the size levels' ("size2:0.700,...").
+  std::string weights() const;
 
  private:
   std::vector<int> neighborhood(NeighborhoodKind kind);
+  int choose_size_level();
+  double size_rate(std::size_t level) const;
+  void update_size_weight(long long gain, std::int64_t expansions);
   int pick_delayed_agent();
   std::vector<int> late_crossers(int seed);
   static constexpr int kMaxGoalNeighborhood = 8;
@@ -73,13 +77,19 @@ class Refiner {
   const Instance& instance_;
   DistanceTables& tables_;
   const int n_;
-  const int size_;
+  const int base_size_;
+  int size_;  // of the current iteration: base_size_ * 2^level
+  int size_level_ = 0;
+  // Per size level (refine_size_levels): decayed sums of SoC gained and of expansions.
+  std::vector<double> size_gain_, size_work_;
   const std::int64_t max_expansions_;
   const int slack_;
   const double weight_;
   const bool wait_jumps_;
   const std::int64_t cap_growth_;
   const double anneal_;
+  const bool repeat_seed_;
+  bool gained_ = false;  // the last iteration lowered the current SoC
 
   ReservationTable table_;
   AStarWorkspace workspace_;  // the replanning searches' buffers, kept between them

@@ -224,10 +224,13 @@ AdaptiveSelector::AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double r
 NeighborhoodKind AdaptiveSelector::choose(std::mt19937_64& rng) {
   const double sum = std::accumulate(weights_.begin(), weights_.end(), 0.0);
   const double r = uniform01(rng) * sum;
+  // With a minimum share m each kind gets m + (1 - K m) of its weight's share.
+  const double k_count = static_cast<double>(kinds_.size());
+  const double m = min_share_ * k_count <= 1.0 ? min_share_ : 1.0 / k_count;
   double threshold = 0.0;
   last_ = kinds_.size() - 1;
   for (std::size_t k = 0; k < kinds_.size(); ++k) {
-    threshold += weights_[k];
+    threshold += m == 0.0 ? weights_[k] : (m + (1 - k_count * m) * weights_[k] / sum) * sum;
     if (r < threshold) {
       last_ = k;
       break;

@@ -84,6 +84,9 @@ class AdaptiveSelector {
   explicit AdaptiveSelector(std::vector<NeighborhoodKind> kinds, double reaction = 0.01,
                             double decay = 0.01);
   NeighborhoodKind choose(std::mt19937_64& rng);
+  // Each kind is chosen with probability at least `share` (0: by weight only),
+  // so that no kind locks the others out after an early run of gains.
+  void set_min_share(double share) { min_share_ = share; }
   // Updates the weight of the last choice.
   void update(double improvement, int neighborhood_size);
   const std::vector<NeighborhoodKind>& kinds() const { return kinds_; }
@@ -95,6 +98,7 @@ class AdaptiveSelector {
   std::vector<NeighborhoodKind> kinds_;
   std::vector<double> weights_;
   double reaction_, decay_;
+  double min_share_ = 0.0;
   std::size_t last_ = 0;
 };
 
