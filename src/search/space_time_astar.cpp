@@ -182,6 +182,12 @@ class Search {
     d = DenseSeen{buffers_.generation, Seen{t, false}};
     return {&d.seen, true};
   }
+  // True when push(s, t) would drop the node as already seen (dense set only).
+  bool seen_rejects(const AgentState& s, int t) const {
+    if (!dense_) return false;
+    const DenseSeen& d = buffers_.dense[dense_index(s, t)];
+    return d.stamp == buffers_.generation && (d.seen.closed || d.seen.g <= t);
+  }
   Seen& seen_at(const AgentState& s, int t) {
     if (!dense_) return seen_->at(key(s, t));
     return buffers_.dense[dense_index(s, t)].seen;
@@ -255,10 +261,14 @@ void Search::expand(int index) {
   const Node node = nodes_[index];  // copy: push() may reallocate nodes_
   if (wait_jumps_) push_wait_jump(node, index);
   model_.for_each_successor(node.state, [&](const AgentState& next) {
-    const std::uint16_t h = to_goal_.get(next);
+    // Successors are valid states: no validity check in the table's get().
+    const std::uint16_t h = to_goal_.get_index(model_.index(next));
     // Unreachable covers dead ends too: a state without a free stop path
     // cannot reach the goal (at rest), so it never gets a distance.
     if (h == DistanceTable::kUnreachable) return;
+    // The cheap tests that push() would fail, before the reservation table's.
+    if (weight16_ != 16 && f_value(node.t + 1, h) > max_cost_) return;
+    if (seen_rejects(next, node.t + 1)) return;
     if (!table_.is_step_free(agent_, node.t, node.state, next)) return;
     push(next, node.t + 1, index, h);
   });
