@@ -95,16 +95,19 @@ class OpenList {
   std::size_t size_ = 0;
 };
 
-// Best g seen for a (state, capped t) key, and whether it was expanded.
+// Best g seen for a (state, capped t) key, and whether it was expanded; four
+// bytes, so that a dense entry is eight (the dense set's cache misses were
+// the search's largest cost).
 struct Seen {
-  std::int32_t g;
-  bool closed;
+  std::int32_t g : 31;
+  std::int32_t closed : 1;  // 0 or -1 (a one-bit signed field): test as a bool
 };
 
 struct DenseSeen {  // all zero = never seen (a ZeroedArray element)
   std::uint32_t stamp;
   Seen seen;
 };
+static_assert(sizeof(DenseSeen) == 8);
 
 }  // namespace
 
@@ -176,10 +179,10 @@ class Search {
   }
   // The seen entry of (s, t), inserted with g = t if absent; second = inserted.
   std::pair<Seen*, bool> seen_try_emplace(const AgentState& s, int t) {
-    if (!dense_) return seen_->try_emplace(key(s, t), Seen{t, false});
+    if (!dense_) return seen_->try_emplace(key(s, t), Seen{t, 0});
     DenseSeen& d = buffers_.dense[dense_index(s, t)];
     if (d.stamp == buffers_.generation) return {&d.seen, false};
-    d = DenseSeen{buffers_.generation, Seen{t, false}};
+    d = DenseSeen{buffers_.generation, Seen{t, 0}};
     return {&d.seen, true};
   }
   // True when push(s, t) would drop the node as already seen (dense set only).
@@ -300,7 +303,7 @@ AStarResult Search::run(const AgentState& start) {
     const Node& node = nodes_[top.node];
     Seen& seen = seen_at(node.state, node.t);
     if (seen.closed || seen.g < node.t) continue;  // stale entry
-    seen.closed = true;
+    seen.closed = -1;
     if ((++result_.expansions & 1023) == 0 && deadline_.expired()) {
       result_.status = AStarStatus::kTimeout;
       return result_;
