@@ -110,6 +110,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                       "lacam --anytime: after a gain, the same seed again (1) or the next delayed agent (0)")
            ->capture_default_str(),
        {"lacam"});
+  bind(app.add_option("--refine-skip-unchanged", f.params.lacam.refine_skip_unchanged,
+                      "lacam --anytime: end an iteration when the seed keeps its old path (1) or not (0)")
+           ->capture_default_str(),
+       {"lacam"});
   bind(app.add_option("--refine-weight", f.params.lacam.refine_weight,
                       "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
            ->capture_default_str()

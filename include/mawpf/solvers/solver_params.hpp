@@ -72,8 +72,9 @@ struct LacamParams {
   int anytime_iterations = 0;
   int star_quantum = 16;          // LaCAM* high-level iterations per anytime round
   // Bounded by time (anytime_iterations 0), LaCAM* runs only while its share of
-  // the anytime phase's time is at most this (refinement gets the rest).
-  double star_share = 0.1;
+  // the anytime phase's time is at most this (refinement gets the rest). 0.02
+  // since anytime4: at 0.1 it made no improvement in the combined mode.
+  double star_share = 0.02;
   int refine_neighbor_size = 2;   // agents replanned per refinement iteration (2 > 4 > 8 measured)
   // Sizes N * 2^k (k < levels) chosen per iteration by adaptive weights (SoC
   // gained per 1,000 expansions); 1: always refine_neighbor_size.
@@ -97,6 +98,8 @@ struct LacamParams {
   double refine_reaction = 0.01;  // adaptive neighbourhood weights, as Lns2Params
   double refine_kind_share = 0.0;  // least probability of each neighbourhood kind
   bool refine_repeat_seed = false;  // a seed whose neighbourhood gained is the next seed too
+  // End an iteration when the seed, replanned first, is back on its old path.
+  bool refine_skip_unchanged = false;
   double refine_decay = 0.01;
 };
 

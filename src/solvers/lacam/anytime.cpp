@@ -92,6 +92,7 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
     stats.set("refine_iterations", refiner->iterations());
     stats.set("refine_improvements", refiner->improvements());
     stats.set("refine_worsenings", refiner->worsenings());
+    stats.set("refine_unchanged", refiner->unchanged());
     stats.set("refine_expansions", static_cast<long long>(refiner->expansions()));
     stats.set("refine_wasted_expansions", static_cast<long long>(refiner->wasted_expansions()));
     stats.set("refine_weights", refiner->weights());

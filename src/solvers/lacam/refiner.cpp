@@ -36,6 +36,7 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       cap_growth_(std::max(1, params.refine_cap_growth)),
       anneal_(std::max(0.0, params.refine_anneal)),
       repeat_seed_(params.refine_repeat_seed),
+      skip_unchanged_(params.refine_skip_unchanged),
       table_(*instance.model),
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
@@ -171,6 +172,14 @@ bool Refiner::replan(const std::vector<int>& order, long long old_soc, const Dea
     expansions_ += r.expansions;
     if (max_expansions_ > 0 && r.expansions >= limits.max_expansions) hit_cap_ = true;
     if (r.status != AStarStatus::kFound) return false;
+    // The seed back on its old path: the others see the same plan as before,
+    // so only the others' size-1 moves are left (0.6% of such iterations
+    // gained, against 11.5% of the rest: empty-32-32, 200 agents, seed 1).
+    if (skip_unchanged_ && a == seed_ && a == order.front() && seed_old_path_ != nullptr &&
+        r.path == *seed_old_path_) {
+      ++unchanged_;
+      return false;
+    }
     new_soc += path_cost(r.path);
     commit(a, std::move(r.path));
   }
@@ -264,6 +273,7 @@ bool Refiner::step(const Deadline& deadline) {
   portable_shuffle(order, rng_);
   std::swap(*std::find(order.begin(), order.end(), seed_), order.front());
   hit_cap_ = false;
+  seed_old_path_ = &old_paths[std::find(agents.begin(), agents.end(), seed_) - agents.begin()];
   const std::int64_t expansions_before = expansions_;
   const long long allow = allowed_increase();
   bool complete = replan(order, old_soc + allow, deadline, new_soc);
@@ -278,6 +288,7 @@ bool Refiner::step(const Deadline& deadline) {
     std::reverse(order.begin(), order.end());
     complete = replan(order, old_soc + allow, deadline, new_soc);
   }
+  seed_old_path_ = nullptr;
   capped_[seed_] = hit_cap_ ? capped_[seed_] + 1 : 0;
   const bool accept = complete && new_soc <= old_soc + allow;
   if (!accept) wasted_expansions_ += expansions_ - expansions_before;

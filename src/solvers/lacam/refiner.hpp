@@ -50,6 +50,7 @@ class Refiner {
   long long iterations() const { return iterations_; }
   long long improvements() const { return improvements_; }
   long long worsenings() const { return worsenings_; }  // accepted, SoC grew
+  long long unchanged() const { return unchanged_; }
   std::int64_t expansions() const { return expansions_; }
   // Expansions spent in iterations that were not accepted (failed or too costly).
   std::int64_t wasted_expansions() const { return wasted_expansions_; }
@@ -89,6 +90,9 @@ class Refiner {
   const std::int64_t cap_growth_;
   const double anneal_;
   const bool repeat_seed_;
+  const bool skip_unchanged_;
+  const Path* seed_old_path_ = nullptr;  // during step(): the seed's path before it
+  long long unchanged_ = 0;  // iterations ended early: the seed kept its path
   bool gained_ = false;  // the last iteration lowered the current SoC
 
   ReservationTable table_;
