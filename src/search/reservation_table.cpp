@@ -1,6 +1,7 @@
 #include "mawpf/search/reservation_table.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace mawpf {
 
@@ -17,7 +18,11 @@ ReservationTable::ReservationTable(const MotionModel& model)
 
 void ReservationTable::clear() {
   slots_.clear();
-  std::fill(dense_.begin(), dense_.end(), CellSlots{});
+  if (dense_rows_used_ > 0) {
+    std::memset(static_cast<void*>(&dense_[0]), 0,
+                static_cast<std::size_t>(dense_rows_used_) * num_cells_ * sizeof(CellSlots));
+  }
+  dense_rows_used_ = 0;
   dense_entries_ = 0;
   holds_.fill_zero();
   last_step_plus_one_.fill_zero();
@@ -29,7 +34,7 @@ const ReservationTable::CellSlots* ReservationTable::find(int t, int cell) const
   // Most queries are past a cell's last use: answer those without hashing.
   if (t > last_step(cell)) return nullptr;
   if (t < dense_steps_) {
-    // last_step(cell) >= t, so row t exists.
+    if (t >= dense_rows_used_) return nullptr;
     const CellSlots& cs = dense_[static_cast<std::size_t>(t) * num_cells_ + cell];
     return cs.empty() ? nullptr : &cs;
   }
@@ -39,8 +44,8 @@ const ReservationTable::CellSlots* ReservationTable::find(int t, int cell) const
 
 ReservationTable::CellSlots& ReservationTable::slot_for_update(int t, int cell) {
   if (t >= dense_steps_) return slots_[key(t, cell)];
-  const std::size_t need = (static_cast<std::size_t>(t) + 1) * num_cells_;
-  if (dense_.size() < need) dense_.resize(need);
+  if (dense_.size() == 0) dense_ = ZeroedArray<CellSlots>(static_cast<std::size_t>(dense_steps_) * num_cells_);
+  dense_rows_used_ = std::max(dense_rows_used_, t + 1);
   return dense_[static_cast<std::size_t>(t) * num_cells_ + cell];
 }
 

@@ -118,7 +118,11 @@ class ReservationTable {
   std::unordered_map<std::uint64_t, CellSlots, KeyHash> slots_;  // steps >= dense_steps_
   int num_cells_;
   int dense_steps_;
-  std::vector<CellSlots> dense_;  // [t * num_cells_ + cell] for t < dense_steps_, grown on use
+  // [t * num_cells_ + cell] for t < dense_steps_, allocated at the first
+  // dense use; calloc'd (ZeroedArray), so only the pages of used steps are
+  // ever touched, and clear() zeroes rows below dense_rows_used_ only.
+  ZeroedArray<CellSlots> dense_;
+  int dense_rows_used_ = 0;
   std::size_t dense_entries_ = 0;  // non-empty CellSlots in dense_
   // Per cell, zero pages until used (util/zeroed_array.hpp): no per-cell
   // writes before the first deadline check on a 1,000 x 1,000 map.
