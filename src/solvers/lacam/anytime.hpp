@@ -15,7 +15,8 @@
 // Result::stats added: first_solution_ms, first_solution_soc, soc_over_time
 // ("ms:soc;..." at the first solution and at every improvement),
 // anytime_rounds, star_rounds (rounds in which LaCAM* ran), star_improvements, refine_iterations, refine_improvements,
-// refine_expansions, refine_weights.
+// refine_expansions, refine_wasted_expansions, refine_unchanged, refine_weights,
+// soc_over_expansions ("5M:soc;10M:soc;..." every 5 M refinement expansions).
 #include <functional>
 #include <vector>
 
