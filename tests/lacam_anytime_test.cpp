@@ -74,6 +74,35 @@ TEST(LacamAnytime, SameSeedSamePlanAndRefinementImproves) {
   EXPECT_GT(stat(a, "refine_improvements"), 0);
 }
 
+// The refinement options measured in anytime4 (off by default): adaptive
+// neighbourhood sizes, a least share per kind, repeating a seed that gained,
+// ending an iteration whose seed kept its path. Each gives a valid plan no
+// worse than the first, the same for the same seed; the work curve is written.
+TEST(LacamAnytime, RefinementOptionsStayValidAndReproducible) {
+  const Instance instance = generated("random-32-32-20", 70, 2);
+  for (int variant = 0; variant < 4; ++variant) {
+    SCOPED_TRACE(variant);
+    SolveOptions o = anytime_options(9, AnytimeMode::kRefine, 150);
+    LacamParams& p = o.params.lacam;
+    if (variant == 0) p.refine_size_levels = 3;
+    if (variant == 1) p.refine_kind_share = 0.1;
+    if (variant == 2) p.refine_repeat_seed = true;
+    if (variant == 3) p.refine_skip_unchanged = true;
+    const Result a = lacam::solve(instance, o);
+    const Result b = lacam::solve(instance, o);
+    expect_valid(instance, a);
+    EXPECT_EQ(a.plan, b.plan);
+    EXPECT_LT(soc(instance, a), stat(a, "first_solution_soc"));
+    if (variant == 0) {
+      const std::string* weights = a.stats.find("refine_weights");
+      ASSERT_NE(weights, nullptr);
+      EXPECT_NE(weights->find("size8:"), std::string::npos);
+    }
+    if (variant == 3) EXPECT_GT(stat(a, "refine_unchanged"), 0);
+    EXPECT_GE(stat(a, "refine_wasted_expansions"), 0);
+  }
+}
+
 // Threshold acceptance (refine_anneal): the current plan may get worse, but
 // the plan returned is the best one seen (the last and lowest point of the
 // curve), valid, and the same for the same seed.

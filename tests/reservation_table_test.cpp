@@ -152,5 +152,43 @@ TEST(ReservationTable, CountsEveryConflictingCellOfAFastMove) {
   EXPECT_EQ(table.count_conflicts(2, 0, st(5, kEast, 0), st(5, kEast, 1)), 0);
 }
 
+// On a map of 65,536 cells only the first 16 steps are dense (kDenseBytes);
+// a path crossing that boundary is reserved, queried and removed the same
+// on both sides of it.
+TEST(ReservationTable, DenseAndHashedStepsAgree) {
+  std::string text = "type octile\nheight 256\nwidth 256\nmap\n";
+  for (int y = 0; y < 256; ++y) text += std::string(256, '.') + "\n";
+  const Grid grid = parse_map(text, "open256.map");
+  MotionModel model(grid, params(FollowerMode::kForbid));
+  ReservationTable table(model);
+  ASSERT_EQ(table.dense_steps(), 16);
+  const int c = grid.cell(10, 10);
+  // Agent 0 waits on c for 40 steps, accelerates (step 39), moves east (step 40).
+  Path wait(40, st(c, kEast, 0));
+  wait.push_back(st(c, kEast, 1));
+  wait.push_back(st(c + 1, kEast, 0));
+  const AgentState at_c = st(c, kEast, 0);
+  for (int round = 0; round < 2; ++round) {
+    table.reserve_path(0, wait);
+    for (int t : {0, 15, 16, 17, 30, 38}) {
+      EXPECT_FALSE(table.is_step_free(1, t, at_c, at_c)) << t;
+      EXPECT_TRUE(table.is_step_free(0, t, at_c, at_c)) << t;
+    }
+    EXPECT_TRUE(table.is_step_free(1, 50, at_c, at_c));
+    EXPECT_EQ(table.last_reserved_step(c), 40);
+    EXPECT_EQ(table.max_time(), 41);
+    EXPECT_GT(table.num_entries(), 0u);
+    if (round == 0) {
+      table.remove_path(0, wait);
+    } else {
+      table.clear();
+    }
+    EXPECT_EQ(table.num_entries(), 0u);
+    EXPECT_EQ(table.last_reserved_step(c), -1);
+    EXPECT_EQ(table.max_time(), -1);
+    for (int t : {0, 16, 30}) EXPECT_TRUE(table.is_step_free(1, t, at_c, at_c)) << t;
+  }
+}
+
 }  // namespace
 }  // namespace mawpf
