@@ -250,6 +250,32 @@ void Refiner::update_size_weight(long long gain, std::int64_t expansions) {
   size_work_[size_level_] = kKeep * size_work_[size_level_] + static_cast<double>(std::max<std::int64_t>(expansions, 1));
 }
 
+// Keeps the new paths (accept) or restores the old ones, and updates the
+// costs, the current SoC, the adaptive weights and the counters.
+void Refiner::settle(const std::vector<int>& agents, std::vector<Path>& old_paths, bool accept,
+                     long long old_soc, long long new_soc, std::int64_t work) {
+  if (!accept) wasted_expansions_ += work;
+  if (accept && new_soc > old_soc) {
+    keep_best(agents, old_paths);
+    ++worsenings_;
+  }
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    const int a = agents[k];
+    if (!accept) {
+      if (pool_.has_path(a)) table_.remove_path(a, pool_.take_path(a));
+      commit(a, std::move(old_paths[k]));
+    }
+    costs_[a] = path_cost(pool_.path(a));
+  }
+  if (accept) soc_ += new_soc - old_soc;
+  gained_ = accept && new_soc < old_soc;
+  selector_.update(accept ? static_cast<double>(std::max(0LL, old_soc - new_soc)) : 0.0,
+                   static_cast<int>(agents.size()));
+  update_size_weight(accept ? old_soc - new_soc : 0, work);
+  ++iterations_;
+  if (accept && new_soc < old_soc) ++improvements_;
+}
+
 bool Refiner::step(const Deadline& deadline) {
   size_level_ = choose_size_level();
   size_ = std::min(n_, base_size_ << size_level_);
@@ -291,26 +317,7 @@ bool Refiner::step(const Deadline& deadline) {
   seed_old_path_ = nullptr;
   capped_[seed_] = hit_cap_ ? capped_[seed_] + 1 : 0;
   const bool accept = complete && new_soc <= old_soc + allow;
-  if (!accept) wasted_expansions_ += expansions_ - expansions_before;
-  if (accept && new_soc > old_soc) {
-    keep_best(agents, old_paths);
-    ++worsenings_;
-  }
-  for (std::size_t k = 0; k < agents.size(); ++k) {
-    const int a = agents[k];
-    if (!accept) {
-      if (pool_.has_path(a)) table_.remove_path(a, pool_.take_path(a));
-      commit(a, std::move(old_paths[k]));
-    }
-    costs_[a] = path_cost(pool_.path(a));
-  }
-  if (accept) soc_ += new_soc - old_soc;
-  gained_ = accept && new_soc < old_soc;
-  selector_.update(accept ? static_cast<double>(std::max(0LL, old_soc - new_soc)) : 0.0,
-                   static_cast<int>(agents.size()));
-  update_size_weight(accept ? old_soc - new_soc : 0, expansions_ - expansions_before);
-  ++iterations_;
-  if (accept && new_soc < old_soc) ++improvements_;
+  settle(agents, old_paths, accept, old_soc, new_soc, expansions_ - expansions_before);
   const bool better = soc_ < best_soc_;
   if (soc_ <= best_soc_) {
     best_soc_ = soc_;
