@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <optional>
 #include <vector>
 
+#include "mawpf/util/zeroed_array.hpp"
 #include "search/flat_hash_map.hpp"
 
 namespace mawpf {
@@ -39,16 +40,107 @@ struct OpenOrder {
   }
 };
 
-// Best g seen for a (state, capped t) key, and whether it was expanded.
-struct Seen {
-  std::int32_t g;
-  bool closed;
+// The open list: one binary heap by OpenOrder, or, when every priority lies
+// in [0, max_priority] with max_priority < kMaxBuckets (weighted searches with
+// a cost bound: LaCAM --anytime's refinement), one small heap per priority
+// value. Same pop order (OpenOrder is a total order); why: the one big heap's
+// sift-down was about 20% of the refinement's time (perf, empty-32-32).
+class OpenList {
+ public:
+  static constexpr int kMaxBuckets = 1 << 16;
+  // Empties the list; max_priority < 0 or >= kMaxBuckets: one heap.
+  void start(int max_priority) {
+    heap_.clear();
+    for (int b : touched_) buckets_[b].clear();
+    touched_.clear();
+    size_ = 0;
+    bucketed_ = max_priority >= 0 && max_priority < kMaxBuckets;
+    if (bucketed_ && static_cast<int>(buckets_.size()) <= max_priority) buckets_.resize(max_priority + 1);
+    min_ = bucketed_ ? max_priority : 0;
+  }
+  bool empty() const { return size_ == 0; }
+  void push(const OpenEntry& e) {
+    ++size_;
+    if (!bucketed_) {
+      heap_.push_back(e);
+      std::push_heap(heap_.begin(), heap_.end(), OpenOrder{});
+      return;
+    }
+    std::vector<OpenEntry>& b = buckets_[e.f];
+    if (b.empty()) touched_.push_back(e.f);
+    b.push_back(e);
+    std::push_heap(b.begin(), b.end(), OpenOrder{});
+    min_ = std::min(min_, static_cast<int>(e.f));
+  }
+  // The least entry; the list must not be empty.
+  const OpenEntry& top() {
+    if (!bucketed_) return heap_.front();
+    while (buckets_[min_].empty()) ++min_;
+    return buckets_[min_].front();
+  }
+  void pop() {
+    --size_;
+    if (bucketed_) top();  // moves min_ to the least non-empty bucket
+    std::vector<OpenEntry>& h = bucketed_ ? buckets_[min_] : heap_;
+    std::pop_heap(h.begin(), h.end(), OpenOrder{});
+    h.pop_back();
+  }
+
+ private:
+  std::vector<OpenEntry> heap_;
+  std::vector<std::vector<OpenEntry>> buckets_;
+  std::vector<int> touched_;  // buckets that got an entry since start()
+  bool bucketed_ = false;
+  int min_ = 0;  // no entry in a bucket below
+  std::size_t size_ = 0;
 };
+
+// Best g seen for a (state, capped t) key, and whether it was expanded; four
+// bytes, so that a dense entry is eight (the dense set's cache misses were
+// the search's largest cost).
+struct Seen {
+  std::int32_t g : 31;
+  std::int32_t closed : 1;  // 0 or -1 (a one-bit signed field): test as a bool
+};
+
+struct DenseSeen {  // all zero = never seen (a ZeroedArray element)
+  std::uint32_t stamp;
+  Seen seen;
+};
+static_assert(sizeof(DenseSeen) == 8);
+
+}  // namespace
+
+struct AStarWorkspace::Buffers {
+  std::vector<Node> nodes;
+  OpenList open;
+  // Dense seen set: (layer, state) -> entry, valid when its stamp is this
+  // search's generation. Beyond kDenseLimit entries the search uses a hash map.
+  static constexpr std::size_t kDenseLimit = std::size_t{1} << 24;
+  ZeroedArray<DenseSeen> dense;
+  std::uint32_t generation = 0;
+  // Starts a search needing `size` dense entries; false: use the hash map.
+  bool start(std::size_t size) {
+    nodes.clear();
+    if (size > kDenseLimit) return false;
+    if (size > dense.size() || generation == ~std::uint32_t{0}) {
+      dense = ZeroedArray<DenseSeen>(std::max(size, std::min(kDenseLimit, 2 * dense.size())));
+      generation = 0;
+    }
+    ++generation;
+    return true;
+  }
+};
+
+AStarWorkspace::AStarWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+AStarWorkspace::~AStarWorkspace() = default;
+
+namespace {
 
 class Search {
  public:
   Search(const MotionModel& model, DistanceTable& to_goal, const ReservationTable& table, int agent,
-         const Deadline& deadline, const AStarLimits& limits)
+         const Deadline& deadline, const AStarLimits& limits, AStarWorkspace::Buffers& buffers)
       : model_(model),
         to_goal_(to_goal),
         table_(table),
@@ -61,7 +153,18 @@ class Search {
         weight16_(static_cast<int>(std::lround(std::max(1.0, limits.weight) * 16))),
         wait_jumps_(limits.wait_jumps),
         max_expansions_(limits.max_expansions > 0 ? limits.max_expansions
-                                                  : std::numeric_limits<std::int64_t>::max()) {}
+                                                  : std::numeric_limits<std::int64_t>::max()),
+        nodes_(buffers.nodes),
+        open_(buffers.open),
+        buffers_(buffers),
+        dense_(buffers.start(model.num_states() * (static_cast<std::size_t>(t_static_) + 1))) {
+    if (!dense_) seen_.emplace();
+    // Weighted, nodes with f > max_cost are never pushed, so every priority
+    // is at most w * max_cost (in 1/16 steps).
+    const bool bounded = weight16_ != 16 && limits.max_cost >= 0 &&
+                         limits.max_cost < OpenList::kMaxBuckets / weight16_;
+    open_.start(bounded ? weight16_ * limits.max_cost : -1);
+  }
 
   AStarResult run(const AgentState& start);
 
@@ -70,6 +173,27 @@ class Search {
     const auto layer = static_cast<std::uint64_t>(std::min(t, t_static_));
     return static_cast<std::uint64_t>(model_.index(s)) * (static_cast<std::uint64_t>(t_static_) + 1) +
            layer;
+  }
+  std::size_t dense_index(const AgentState& s, int t) const {
+    return static_cast<std::size_t>(std::min(t, t_static_)) * model_.num_states() + model_.index(s);
+  }
+  // The seen entry of (s, t), inserted with g = t if absent; second = inserted.
+  std::pair<Seen*, bool> seen_try_emplace(const AgentState& s, int t) {
+    if (!dense_) return seen_->try_emplace(key(s, t), Seen{t, 0});
+    DenseSeen& d = buffers_.dense[dense_index(s, t)];
+    if (d.stamp == buffers_.generation) return {&d.seen, false};
+    d = DenseSeen{buffers_.generation, Seen{t, 0}};
+    return {&d.seen, true};
+  }
+  // True when push(s, t) would drop the node as already seen (dense set only).
+  bool seen_rejects(const AgentState& s, int t) const {
+    if (!dense_) return false;
+    const DenseSeen& d = buffers_.dense[dense_index(s, t)];
+    return d.stamp == buffers_.generation && (d.seen.closed || d.seen.g <= t);
+  }
+  Seen& seen_at(const AgentState& s, int t) {
+    if (!dense_) return seen_->at(key(s, t));
+    return buffers_.dense[dense_index(s, t)].seen;
   }
   // f = max(g + h, hold time): the agent cannot finish before its hold time,
   // and this keeps the heuristic consistent.
@@ -97,16 +221,18 @@ class Search {
   const int weight16_;
   const bool wait_jumps_;
   const std::int64_t max_expansions_;
-  std::vector<Node> nodes_;
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open_;
-  FlatHashMap<Seen> seen_;
+  std::vector<Node>& nodes_;
+  OpenList& open_;
+  AStarWorkspace::Buffers& buffers_;
+  const bool dense_;
+  std::optional<FlatHashMap<Seen>> seen_;  // when !dense_
   AStarResult result_;
 };
 
 void Search::push(const AgentState& s, int t, int parent, int h, bool plateau) {
   // Paths through this node cost at least f: none of them is wanted.
   if (weight16_ != 16 && f_value(t, h) > max_cost_) return;
-  const auto [seen, inserted] = seen_.try_emplace(key(s, t), Seen{t, false});
+  const auto [seen, inserted] = seen_try_emplace(s, t);
   if (!inserted) {
     // Only merged layers (t >= T_static) can be reached again with a smaller g.
     if (seen->closed || seen->g <= t) return;
@@ -138,10 +264,14 @@ void Search::expand(int index) {
   const Node node = nodes_[index];  // copy: push() may reallocate nodes_
   if (wait_jumps_) push_wait_jump(node, index);
   model_.for_each_successor(node.state, [&](const AgentState& next) {
-    const std::uint16_t h = to_goal_.get(next);
+    // Successors are valid states: no validity check in the table's get().
+    const std::uint16_t h = to_goal_.get_index(model_.index(next));
     // Unreachable covers dead ends too: a state without a free stop path
     // cannot reach the goal (at rest), so it never gets a distance.
     if (h == DistanceTable::kUnreachable) return;
+    // The cheap tests that push() would fail, before the reservation table's.
+    if (weight16_ != 16 && f_value(node.t + 1, h) > max_cost_) return;
+    if (seen_rejects(next, node.t + 1)) return;
     if (!table_.is_step_free(agent_, node.t, node.state, next)) return;
     push(next, node.t + 1, index, h);
   });
@@ -171,9 +301,9 @@ AStarResult Search::run(const AgentState& start) {
     if ((weight16_ == 16 && top.f > max_cost_) || result_.expansions >= max_expansions_) break;
     open_.pop();
     const Node& node = nodes_[top.node];
-    Seen& seen = seen_.at(key(node.state, node.t));
+    Seen& seen = seen_at(node.state, node.t);
     if (seen.closed || seen.g < node.t) continue;  // stale entry
-    seen.closed = true;
+    seen.closed = -1;
     if ((++result_.expansions & 1023) == 0 && deadline_.expired()) {
       result_.status = AStarStatus::kTimeout;
       return result_;
@@ -193,9 +323,14 @@ AStarResult Search::run(const AgentState& start) {
 
 AStarResult space_time_astar(const MotionModel& model, DistanceTable& to_goal,
                              const ReservationTable& table, int agent, const AgentState& start,
-                             const Deadline& deadline, const AStarLimits& limits) {
+                             const Deadline& deadline, const AStarLimits& limits,
+                             AStarWorkspace* workspace) {
   if (deadline.expired()) return AStarResult{AStarStatus::kTimeout, {}, 0, 0};
-  return Search(model, to_goal, table, agent, deadline, limits).run(start);
+  if (workspace == nullptr) {
+    AStarWorkspace local;
+    return Search(model, to_goal, table, agent, deadline, limits, local.buffers()).run(start);
+  }
+  return Search(model, to_goal, table, agent, deadline, limits, workspace->buffers()).run(start);
 }
 
 }  // namespace mawpf

@@ -22,6 +22,7 @@
 #include "mawpf/model/instance.hpp"
 #include "mawpf/search/distance_table.hpp"
 #include "mawpf/search/reservation_table.hpp"
+#include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/solver_params.hpp"
 #include "mawpf/util/deadline.hpp"
 #include "solvers/lns2/collision_graph.hpp"
@@ -49,11 +50,18 @@ class Refiner {
   long long iterations() const { return iterations_; }
   long long improvements() const { return improvements_; }
   long long worsenings() const { return worsenings_; }  // accepted, SoC grew
+  long long unchanged() const { return unchanged_; }
   std::int64_t expansions() const { return expansions_; }
-  std::string weights() const { return selector_.describe(); }
+  // Expansions spent in iterations that were not accepted (failed or too costly).
+  std::int64_t wasted_expansions() const { return wasted_expansions_; }
+  // The neighbourhood kinds' weights, then the size levels' ("size2:0.700,...").
+  std::string weights() const;
 
  private:
   std::vector<int> neighborhood(NeighborhoodKind kind);
+  int choose_size_level();
+  double size_rate(std::size_t level) const;
+  void update_size_weight(long long gain, std::int64_t expansions);
   int pick_delayed_agent();
   std::vector<int> late_crossers(int seed);
   static constexpr int kMaxGoalNeighborhood = 8;
@@ -66,19 +74,31 @@ class Refiner {
               long long& new_soc);
   long long allowed_increase();
   void keep_best(const std::vector<int>& agents, const std::vector<Path>& old_paths);
+  void settle(const std::vector<int>& agents, std::vector<Path>& old_paths, bool accept,
+              long long old_soc, long long new_soc, std::int64_t work);
 
   const Instance& instance_;
   DistanceTables& tables_;
   const int n_;
-  const int size_;
+  const int base_size_;
+  int size_;  // of the current iteration: base_size_ * 2^level
+  int size_level_ = 0;
+  // Per size level (refine_size_levels): decayed sums of SoC gained and of expansions.
+  std::vector<double> size_gain_, size_work_;
   const std::int64_t max_expansions_;
   const int slack_;
   const double weight_;
   const bool wait_jumps_;
   const std::int64_t cap_growth_;
   const double anneal_;
+  const bool repeat_seed_;
+  const bool skip_unchanged_;
+  const Path* seed_old_path_ = nullptr;  // during step(): the seed's path before it
+  long long unchanged_ = 0;  // iterations ended early: the seed kept its path
+  bool gained_ = false;  // the last iteration lowered the current SoC
 
   ReservationTable table_;
+  AStarWorkspace workspace_;  // the replanning searches' buffers, kept between them
   PathPool pool_;
   CollisionGraph graph_;  // empty: refinement keeps plans collision-free
   std::mt19937_64 rng_;
@@ -95,7 +115,7 @@ class Refiner {
   std::vector<Path> best_paths_;  // the best plan when !at_best_
   bool optimal_ = false;
   long long iterations_ = 0, improvements_ = 0, worsenings_ = 0;
-  std::int64_t expansions_ = 0;
+  std::int64_t expansions_ = 0, wasted_expansions_ = 0;
 };
 
 }  // namespace mawpf::lacam
