@@ -148,6 +148,13 @@ struct TableParams {
   // then count in soc_lb with a lower bound (soc_lb_exact=0). On a
   // 1000 x 1000 map one A* can take seconds.
   double exact_lb_share = 0.25;
+  // Anytime refinement replans agents with space-time A*, which needs exact
+  // distances: with capped tables it found 8 improvements in 9,295
+  // iterations at 400 agents on warehouse-20-40-10-2-2 (SoC/LB 1.41 -> 1.37).
+  // So when the run's tables are capped and agents x states stay within
+  // this, the refiner builds exact tables of its own (2 bytes per state per
+  // agent: 1 GB at 865 agents there); beyond, it uses the capped ones.
+  std::size_t refine_exact_work = std::size_t{1} << 29;
 };
 
 struct SolverParams {

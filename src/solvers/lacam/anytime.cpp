@@ -1,5 +1,6 @@
 #include "solvers/lacam/anytime.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -33,9 +34,17 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
     curve += ";" + std::to_string(static_cast<long long>(deadline.elapsed_ms())) + ":" +
              std::to_string(best);
   };
+  std::optional<DistanceTables> exact_tables;  // the refiner's own (TableParams::refine_exact_work)
   std::optional<Refiner> refiner;
   if (use_refine) {
-    refiner.emplace(instance, tables, params, options.seed);
+    DistanceTables* refine_tables = &tables;
+    const std::size_t work = instance.model->num_states() * static_cast<std::size_t>(instance.num_agents());
+    if (tables.exact_radius() > 0 && work <= options.params.tables.refine_exact_work) {
+      exact_tables.emplace(instance, 0);
+      exact_tables->warm_up(std::max(1, options.threads), deadline);
+      refine_tables = &*exact_tables;
+    }
+    refiner.emplace(instance, *refine_tables, params, options.seed);
     refiner->load(plan);
   }
   long long rounds = 0, star_rounds = 0, star_improvements = 0;
