@@ -17,8 +17,10 @@ constexpr std::uint64_t mix64(std::uint64_t x) {
 
 // A number in [0, n) from a 64-bit hash, by multiply and shift instead of a
 // division (Lemire 2019): x % n cost PIBT's tie-breaks a division per draw.
+// (__extension__: the 128-bit type is a GCC/Clang extension, -Wpedantic.)
+__extension__ using Uint128 = unsigned __int128;
 constexpr std::uint64_t below(std::uint64_t x, std::uint64_t n) {
-  return static_cast<std::uint64_t>((static_cast<unsigned __int128>(x) * n) >> 64);
+  return static_cast<std::uint64_t>((static_cast<Uint128>(x) * n) >> 64);
 }
 
 // Hash of a sequence of words: one cheap multiply per word (FNV-1a on whole
