@@ -138,42 +138,6 @@ TEST(DistanceTable, CappedGoalStateTableIsExactUpToItsRadius) {
   }
 }
 
-// lower_bound() is the exact distance within the radius and never above it
-// beyond, on a map with many turns and at two speeds (the refiner's A* and
-// its walks prune by it).
-TEST(DistanceTable, CappedLowerBoundIsAdmissible) {
-  auto grid = testing::shared_map("room-32-32-4");
-  for (const ModelParams params : {ModelParams{}, ModelParams{3, 1}}) {
-    const Instance instance = generate_instance(grid, 3, params, 5);
-    const MotionModel& m = *instance.model;
-    const KinematicBound bound(m);
-    for (const AgentState& goal : instance.goals) {
-      DistanceTable exact(m, goal), capped(m, goal, 6);
-      exact.complete();
-      long long beyond = 0, sum_bound = 0, sum_exact = 0;
-      for (std::uint32_t i = 0; i < m.num_states(); ++i) {
-        const AgentState s = m.state_at(i);
-        const int d = exact.get(s), b = capped.lower_bound(s, bound);
-        if (d == DistanceTable::kUnreachable) {
-          EXPECT_EQ(b, DistanceTable::kUnreachable) << "state " << i;
-          continue;
-        }
-        ASSERT_LE(b, d) << "state " << i << " vmax " << params.vmax;
-        if (d <= 6) EXPECT_EQ(b, d) << "state " << i;
-        if (d > 6) {
-          EXPECT_GT(b, 6) << "state " << i;
-          ++beyond;
-          sum_bound += b;
-          sum_exact += d;
-        }
-      }
-      EXPECT_GT(beyond, 0);
-      // Informative beyond the radius, not just R + 1 everywhere.
-      EXPECT_GT(static_cast<double>(sum_bound), 0.4 * static_cast<double>(sum_exact));
-    }
-  }
-}
-
 TEST(DistanceTable, TablesPerAgentGiveTheLowerBound) {
   auto grid = inline_map(".....\n.....");
   Instance instance = make_instance(grid, ModelParams{}, {at(*grid, 0, 0, 0, 0), at(*grid, 4, 1, 4, 0)},

@@ -100,7 +100,9 @@ TEST(ExactDistance, ExpiredBudgetGivesALowerBoundPerAgent) {
   for (int i = 0; i < instance.num_agents(); ++i) {
     const bool within = capped.agent(i).labelled(instance.starts[i]);
     beyond += within ? 0 : 1;
-    if (within) EXPECT_EQ(cut.distances[i], truth[i]) << "agent " << i;
+    if (within) {
+      EXPECT_EQ(cut.distances[i], truth[i]) << "agent " << i;
+    }
     EXPECT_LE(cut.distances[i], truth[i]) << "agent " << i;
     EXPECT_GT(cut.distances[i], 0) << "agent " << i;
     below += cut.distances[i] < truth[i] ? 1 : 0;

@@ -98,7 +98,9 @@ TEST(LacamAnytime, RefinementOptionsStayValidAndReproducible) {
       ASSERT_NE(weights, nullptr);
       EXPECT_NE(weights->find("size8:"), std::string::npos);
     }
-    if (variant == 3) EXPECT_GT(stat(a, "refine_unchanged"), 0);
+    if (variant == 3) {
+      EXPECT_GT(stat(a, "refine_unchanged"), 0);
+    }
     EXPECT_GE(stat(a, "refine_wasted_expansions"), 0);
   }
 }

@@ -49,7 +49,9 @@ TEST(Tasks, GeneratedTasksAreInTheLargestComponentWithoutRepeats) {
   std::vector<int> hits(grid->num_cells(), 0);
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     EXPECT_EQ(comp[tasks[k]], comp[grid->cell(2, 0)]);
-    if (k > 0) EXPECT_NE(tasks[k], tasks[k - 1]) << k;
+    if (k > 0) {
+      EXPECT_NE(tasks[k], tasks[k - 1]) << k;
+    }
     ++hits[tasks[k]];
   }
   for (int x = 2; x < 5; ++x) {

@@ -89,7 +89,6 @@ void DistanceTable::start_search(int goal_cell) {
 
 void DistanceTable::start(AtRestIn goal) {
   goal_ = AgentState{goal.cell, 0, 0};
-  any_heading_ = true;
   start_search(goal.cell);
   for (int h = 0; h < model_->num_headings(); ++h) {
     const std::uint32_t g = model_->index(AgentState{goal.cell, static_cast<std::uint8_t>(h), 0});
@@ -190,17 +189,6 @@ std::uint16_t DistanceTable::estimate(std::uint32_t index) const {
 std::uint16_t DistanceTable::get(const AgentState& s) {
   if (!model_->is_valid_state(s)) return kUnreachable;
   return get_index(model_->index(s));
-}
-
-// Exact labels are at most R; every value above R of a capped table is an
-// estimate, and the state is more than R steps away.
-std::uint16_t DistanceTable::lower_bound(const AgentState& s, const KinematicBound& bound) {
-  const std::uint16_t d = get(s);
-  if (d == kUnreachable || !capped_ || d <= radius_) return d;
-  // A goal cell at rest in any heading: the bound's end heading does not apply.
-  if (any_heading_) return static_cast<std::uint16_t>(radius_ + 1);
-  const int kinematic = bound(s, cell_dist_[model_->passable_index(s.cell)], goal_);
-  return static_cast<std::uint16_t>(std::max(radius_ + 1, std::min(kinematic, kUnreachable - 1)));
 }
 
 std::optional<std::uint16_t> DistanceTable::get_within(const AgentState& s, const Deadline& deadline) {

@@ -8,9 +8,9 @@ namespace mawpf {
 ReservationTable::ReservationTable(const MotionModel& model)
     : model_(&model),
       rule_(model.params()),
+      num_cells_(model.grid().num_cells()),
       holds_(static_cast<std::size_t>(model.grid().num_cells())),
-      last_step_plus_one_(static_cast<std::size_t>(model.grid().num_cells())),
-      num_cells_(model.grid().num_cells()) {
+      last_step_plus_one_(static_cast<std::size_t>(model.grid().num_cells())) {
   const std::size_t steps = kDenseBytes / (sizeof(CellSlots) * std::max(1, num_cells_));
   // A few dense steps would not pay for the branch: large maps use the hash map only.
   dense_steps_ = steps < 16 ? 0 : static_cast<int>(std::min<std::size_t>(steps, 1 << 20));

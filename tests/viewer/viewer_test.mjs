@@ -286,8 +286,17 @@ test('a lifelong result shows each agent\'s task and the finished counter', asyn
     const label = page.locator('#time-label');
     assert.equal(Number(await label.getAttribute('data-finished')), expected.finished[t], `finished by t=${t}`);
     assert.match(await label.textContent(), new RegExp(`finished ${expected.finished[t]}$`));
-    // Each agent's task ring, in its colour, where no agent stands.
+    // Each agent's task ring, in its colour, where no agent stands and no
+    // move of step t -> t+1 sweeps (the viewer tints those cells over the rings).
     const occupied = new Set(ll.plan[t].map((s) => `${s.x},${s.y}`));
+    if (t < last) {
+      ll.plan[t].forEach((a, j) => {
+        const b = ll.plan[t + 1][j];
+        for (let x = Math.min(a.x, b.x); x <= Math.max(a.x, b.x); ++x) {
+          for (let y = Math.min(a.y, b.y); y <= Math.max(a.y, b.y); ++y) occupied.add(`${x},${y}`);
+        }
+      });
+    }
     for (let i = 0; i < 6; ++i) {
       const k = expected.taskAt[t][i];
       if (k < 0 || occupied.has(cells[k].join(','))) continue;

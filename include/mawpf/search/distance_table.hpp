@@ -23,7 +23,6 @@
 #include "mawpf/model/instance.hpp"
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/search/cell_distances.hpp"
-#include "mawpf/search/kinematic_bound.hpp"
 
 namespace mawpf {
 
@@ -54,11 +53,6 @@ class DistanceTable {
   // Steps from `s` to the goal state; kUnreachable when there is no path.
   // Beyond a capped table's radius the value is an estimate, not a bound.
   std::uint16_t get(const AgentState& s);
-  // As get(), but never above the exact distance: beyond a capped table's
-  // radius max(R + 1, `bound` from the cell distance) instead of the
-  // estimate. For searches that prune by g + h (A*, the refiner's walks):
-  // the estimate (3 per cell) would cut off the cheaper paths they look for.
-  std::uint16_t lower_bound(const AgentState& s, const KinematicBound& bound);
   std::uint16_t get_index(std::uint32_t state_index);
   // As get(), but gives up once `deadline` has passed (checked every
   // kDeadlineStride expansions, about a millisecond of search): nullopt then,
@@ -118,7 +112,6 @@ class DistanceTable {
   // to the goal cell per passable index, and the least of them at distance R.
   int radius_ = 0;
   bool capped_ = false;
-  bool any_heading_ = false;  // AtRestIn: every heading at the goal cell is a goal
   int far_offset_ = 0;
   CellDistances cell_dist_;
 };

@@ -35,10 +35,12 @@ class Progress {
   void print(const ProgressSnapshot& s) {
     const double now = options_->deadline.elapsed_ms();
     next_ms_ = now + kIntervalMs;
-    char line[200];
+    // best_h is -1 right after a restart (no node since): printed as "-".
+    const std::string best = s.best_h < 0 ? "-" : std::to_string(s.best_h);
+    char line[240];
     std::snprintf(line, sizeof line,
-                  "lacam: %.1f s  hl_nodes %lld  pibt_calls %lld  restarts %lld  at goal %d/%d  best h %lld  rss %zu MB",
-                  now / 1000, s.hl_nodes, s.pibt_calls, s.restarts, s.at_goal, s.agents, s.best_h,
+                  "lacam: %.1f s  hl_nodes %lld  pibt_calls %lld  restarts %lld  at goal %d/%d  best h %s  rss %zu MB",
+                  now / 1000, s.hl_nodes, s.pibt_calls, s.restarts, s.at_goal, s.agents, best.c_str(),
                   resident_bytes() >> 20);
     options_->log(line);
   }
