@@ -39,6 +39,27 @@ Scenario scenario_from_arrays(const py::array_t<double>& starts, const py::array
 // the CLI's message on any fault.
 cli::SolveFlags parse_solve_flags(const std::vector<std::string>& args, int agents);
 
+// The properties that mawpf.Result and mawpf.LifelongResult read the same
+// way, from `run.file` (the result file's fields) and `instance`; R is
+// SolveResult or the lifelong outcome. `plan_doc` names the plan's length.
+template <class R>
+void def_shared_result_properties(py::class_<R>& cls, const char* plan_doc) {
+  cls.def_property_readonly("comp_time_ms", [](const R& r) { return r.run.file.comp_time_ms; })
+      .def_property_readonly("agents", [](const R& r) { return r.run.file.agents; })
+      .def_property_readonly("vmax", [](const R& r) { return r.instance.params().vmax; })
+      .def_property_readonly("trot", [](const R& r) { return r.instance.params().trot; })
+      .def_property_readonly("follower", [](const R& r) { return to_string(r.instance.params().follower); })
+      .def_property_readonly("grid", [](const R& r) { return std::const_pointer_cast<Grid>(r.instance.grid); })
+      .def_property_readonly(
+          "plan",
+          [](const R& r) {
+            return states_array(r.run.file.plan, r.run.file.starts.size(), *r.instance.grid, r.instance.params().trot);
+          },
+          plan_doc)
+      .def_property_readonly(
+          "starts", [](const R& r) { return config_array(r.instance.starts, *r.instance.grid, r.instance.params().trot); });
+}
+
 // A solve's outcome: the run (result file fields and extra keys) and its instance.
 struct SolveResult {
   cli::SolveRun run;

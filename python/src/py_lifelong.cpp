@@ -135,9 +135,10 @@ py::array tasks_array(const TaskList& tasks, const Grid& grid) {
 
 void bind_lifelong(py::module_& m) {
   using R = LifelongOutcome;
-  py::class_<R>(m, "LifelongResult", "The outcome of mawpf.lifelong: the fields of the SPEC 8 result file.")
-      .def_property_readonly("solved", [](const R& r) { return r.run.file.solved; },
-                             "All steps planned and the plan valid (solved=1 in the file).")
+  py::class_<R> result(m, "LifelongResult", "The outcome of mawpf.lifelong: the fields of the SPEC 8 result file.");
+  def_shared_result_properties(result, "Array (steps + 1, agents, 4): x, y, heading degrees, v; empty when not solved.");
+  result.def_property_readonly("solved", [](const R& r) { return r.run.file.solved; },
+                               "All steps planned and the plan valid (solved=1 in the file).")
       .def_property_readonly("steps", [](const R& r) { return static_cast<int>(r.run.result.step_ms.size()); })
       .def_property_readonly("tasks_finished", [](const R& r) { return r.run.result.tasks_finished; })
       .def_property_readonly("throughput", [](const R& r) {
@@ -150,21 +151,7 @@ void bind_lifelong(py::module_& m) {
       .def_property_readonly("step_cpu_ms", [](const R& r) { return doubles(r.run.result.step_cpu_ms); },
                              "CPU time of the planning thread per step (ms).")
       .def_property_readonly("stuck_events", [](const R& r) { return r.run.result.stuck_events; })
-      .def_property_readonly("comp_time_ms", [](const R& r) { return r.run.file.comp_time_ms; })
-      .def_property_readonly("agents", [](const R& r) { return r.run.file.agents; })
-      .def_property_readonly("vmax", [](const R& r) { return r.instance.params().vmax; })
-      .def_property_readonly("trot", [](const R& r) { return r.instance.params().trot; })
-      .def_property_readonly("follower", [](const R& r) { return to_string(r.instance.params().follower); })
-      .def_property_readonly("grid", [](const R& r) { return std::const_pointer_cast<Grid>(r.instance.grid); })
       .def_property_readonly("stats", &stats, "The result file's further keys (throughput, step times, tables, ...).")
-      .def_property_readonly(
-          "plan",
-          [](const R& r) {
-            return states_array(r.run.file.plan, r.run.file.starts.size(), *r.instance.grid, r.instance.params().trot);
-          },
-          "Array (steps + 1, agents, 4): x, y, heading degrees, v; empty when not solved.")
-      .def_property_readonly(
-          "starts", [](const R& r) { return config_array(r.instance.starts, *r.instance.grid, r.instance.params().trot); })
       .def_property_readonly("tasks", [](const R& r) { return tasks_array(r.tasks, *r.instance.grid); },
                              "Array (tasks, 2): the task cells x, y in file order.")
       .def("to_text", &result_text, "The SPEC 8 result file as text.")

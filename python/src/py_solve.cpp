@@ -95,28 +95,15 @@ py::dict stats(const SolveResult& r) {
 }  // namespace
 
 void bind_solve(py::module_& m) {
-  py::class_<SolveResult>(m, "Result", "The outcome of mawpf.solve: the fields of the SPEC result file.")
-      .def_property_readonly("solved", [](const SolveResult& r) { return r.run.file.solved; })
+  py::class_<SolveResult> result(m, "Result", "The outcome of mawpf.solve: the fields of the SPEC result file.");
+  def_shared_result_properties(result, "Array (makespan + 1, agents, 4): x, y, heading degrees, v; empty when not solved.");
+  result.def_property_readonly("solved", [](const SolveResult& r) { return r.run.file.solved; })
       .def_property_readonly("status", [](const SolveResult& r) { return to_string(r.run.status); })
       .def_property_readonly("soc", [](const SolveResult& r) { return r.run.file.soc; })
       .def_property_readonly("soc_lb", [](const SolveResult& r) { return r.run.file.soc_lb; })
       .def_property_readonly("makespan", [](const SolveResult& r) { return r.run.file.makespan; })
-      .def_property_readonly("comp_time_ms", [](const SolveResult& r) { return r.run.file.comp_time_ms; })
-      .def_property_readonly("agents", [](const SolveResult& r) { return r.run.file.agents; })
       .def_property_readonly("solver", [](const SolveResult& r) { return r.run.file.solver; })
-      .def_property_readonly("vmax", [](const SolveResult& r) { return r.instance.params().vmax; })
-      .def_property_readonly("trot", [](const SolveResult& r) { return r.instance.params().trot; })
-      .def_property_readonly("follower", [](const SolveResult& r) { return to_string(r.instance.params().follower); })
-      .def_property_readonly("grid", [](const SolveResult& r) { return std::const_pointer_cast<Grid>(r.instance.grid); })
       .def_property_readonly("stats", &stats, "The result file's further keys (status, seed, solver statistics).")
-      .def_property_readonly(
-          "plan",
-          [](const SolveResult& r) {
-            return states_array(r.run.file.plan, r.run.file.starts.size(), *r.instance.grid, r.instance.params().trot);
-          },
-          "Array (makespan + 1, agents, 4): x, y, heading degrees, v; empty when not solved.")
-      .def_property_readonly(
-          "starts", [](const SolveResult& r) { return config_array(r.instance.starts, *r.instance.grid, r.instance.params().trot); })
       .def_property_readonly(
           "goals", [](const SolveResult& r) { return config_array(r.instance.goals, *r.instance.grid, r.instance.params().trot); })
       .def("to_text", &result_text, "The SPEC result file as text.")
