@@ -44,8 +44,12 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
       exact_tables->warm_up(std::max(1, options.threads), deadline);
       refine_tables = &*exact_tables;
     }
-    refiner.emplace(instance, *refine_tables, params, options.seed);
-    refiner->load(plan);
+    // A warm-up cut short by the deadline leaves tables unfinished, and the
+    // refiner reads every agent's c*_i when it is made: past the deadline.
+    if (!deadline.expired()) {
+      refiner.emplace(instance, *refine_tables, params, options.seed);
+      refiner->load(plan);
+    }
   }
   long long rounds = 0, star_rounds = 0, star_improvements = 0;
   bool star_done = !use_star;
