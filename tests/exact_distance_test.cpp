@@ -95,7 +95,8 @@ TEST(ExactDistance, ExpiredBudgetGivesALowerBoundPerAgent) {
   const Instance instance = generate_instance(grid, 60, ModelParams{}, 7);
   DistanceTables exact(instance), capped(instance, 6);
   const auto truth = exact_start_distances(instance, exact, 1, Deadline()).distances;
-  const auto cut = exact_start_distances(instance, capped, 1, Deadline(0));
+  int settled = 0;
+  const auto cut = exact_start_distances(instance, capped, 1, Deadline(0), [&] { ++settled; });
   int beyond = 0, below = 0;
   for (int i = 0; i < instance.num_agents(); ++i) {
     const bool within = capped.agent(i).labelled(instance.starts[i]);
@@ -109,6 +110,7 @@ TEST(ExactDistance, ExpiredBudgetGivesALowerBoundPerAgent) {
   }
   EXPECT_GT(beyond, 0);
   EXPECT_EQ(cut.exact_agents, instance.num_agents() - beyond);
+  EXPECT_EQ(settled, cut.exact_agents);  // the progress hook counts the agents with c*_i
   EXPECT_GT(below, 0);  // the bound is not c*_i by accident everywhere
 }
 

@@ -22,7 +22,7 @@ std::optional<int> ExactDistanceSearch::run(const CellDistances& cell_distance,
   const MotionModel& model = *model_;
   auto h_of = [&](const AgentState& s) {
     const std::uint16_t d = cell_distance[model.passable_index(s.cell)];
-    return d == DistanceTable::kUnreachable ? -1 : bound_(s, d, goal);
+    return d == CellDistances::kUnreachable ? -1 : bound_(s, d, goal);
   };
   clear();
   const int f0 = h_of(start);
@@ -74,7 +74,7 @@ std::optional<int> ExactDistanceSearch::run(const CellDistances& cell_distance,
 }
 
 StartDistances exact_start_distances(const Instance& instance, DistanceTables& tables, int threads,
-                                     const Deadline& budget, const std::function<void()>& on_search) {
+                                     const Deadline& budget, const std::function<void()>& on_settled) {
   const int n = instance.num_agents();
   StartDistances out{std::vector<int>(n, 0), n};
   std::vector<int> searched;  // agents whose capped table does not reach the start
@@ -86,6 +86,7 @@ StartDistances exact_start_distances(const Instance& instance, DistanceTables& t
     const int d = table.get(start);
     if (!table.is_capped() || table.labelled(start)) {
       out.distances[i] = d;
+      if (on_settled) on_settled();
     } else {
       searched.push_back(i);
     }
@@ -97,6 +98,7 @@ StartDistances exact_start_distances(const Instance& instance, DistanceTables& t
     const int cells = tables.agent(i).cell_distances()[instance.model->passable_index(instance.starts[i].cell)];
     if (cells == CellDistances::kUnreachable) {
       out.distances[i] = DistanceTable::kUnreachable;
+      if (on_settled) on_settled();
       return true;
     }
     out.distances[i] = bound(instance.starts[i], cells, instance.goals[i]);
@@ -113,10 +115,10 @@ StartDistances exact_start_distances(const Instance& instance, DistanceTables& t
         if (d) {
           out.distances[i] = *d < 0 ? DistanceTable::kUnreachable : *d;
           --inexact;
+          if (on_settled) on_settled();
         } else {
           out.distances[i] = std::max(out.distances[i], search.proven_bound());
         }
-        if (on_search) on_search();
       },
       [&] { return !budget.expired(); });
   out.exact_agents = n - inexact;

@@ -29,7 +29,7 @@ std::optional<SolveStatus> SolverSetup::prepare() {
   // A warm-up cut short leaves tables unfinished: reading c* now would
   // finish them past the deadline.
   if (options_->deadline.expired()) return SolveStatus::kTimeout;
-  SetupProgress exact_progress(*options_, "exact c*_i (A*)", instance_->num_agents());
+  SetupProgress exact_progress(*options_, "exact c*_i known for", instance_->num_agents());
   const Deadline& deadline = options_->deadline;
   const Deadline budget = deadline.sooner(options_->params.tables.exact_lb_share * deadline.remaining_ms());
   StartDistances exact = exact_start_distances(*instance_, tables_, threads, budget,

@@ -35,7 +35,6 @@ class CellDistances {
     return offset == kUnset ? kUnreachable : exception(i);
   }
   std::size_t size() const { return offset_.size(); }
-  bool empty() const { return offset_.empty(); }
   std::size_t bytes() const;
   std::size_t exceptions() const { return exceptions_.size(); }
 

@@ -64,9 +64,10 @@ struct StartDistances {
 // c*_i of every agent from its table where the table knows it exactly (exact
 // tables, or starts within a capped table's radius), else by ExactDistanceSearch
 // on `threads` threads until `budget` expires (on a 1000 x 1000 map one A*
-// can take seconds). `on_search` runs (on the worker's thread) after each
-// A*: a progress hook.
+// can take seconds). `on_settled` runs (on the caller's or a worker's
+// thread) once per agent whose c*_i is known: a progress hook, so that
+// settled / agents is the share done.
 StartDistances exact_start_distances(const Instance& instance, DistanceTables& tables, int threads,
-                                     const Deadline& budget, const std::function<void()>& on_search = {});
+                                     const Deadline& budget, const std::function<void()>& on_settled = {});
 
 }  // namespace mawpf
