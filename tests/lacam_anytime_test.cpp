@@ -244,6 +244,7 @@ TEST(LacamAnytime, StarShareBoundsLacamStarByTime) {
   const Instance instance = generated("random-32-32-20", 70, 2);
   SolveOptions timed = anytime_options(9, AnytimeMode::kBoth, 0);
   timed.deadline = Deadline(1500);
+  timed.params.lacam.portfolio = false;  // a first plan of LNS2's gets no LaCAM* rounds
   const Result r = lacam::solve(instance, timed);
   expect_valid(instance, r);
   EXPECT_GE(stat(r, "star_rounds"), 1);

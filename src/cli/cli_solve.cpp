@@ -89,6 +89,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->transform(strict_double(0.0, 1.0)),
        {"lacam"});
+  bind(app.add_option("--anytime-portfolio", f.params.lacam.portfolio,
+                      "lacam --anytime: LNS2 races LaCAM for the first plan on a second thread (1) or not (0)")
+           ->capture_default_str(),
+       {"lacam"});
   bind(app.add_option("--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
                       "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)")
            ->capture_default_str(),

@@ -101,6 +101,14 @@ struct LacamParams {
   // End an iteration when the seed, replanned first, is back on its old path.
   bool refine_skip_unchanged = false;
   double refine_decay = 0.01;
+  // --anytime bounded by time, with threads >= 2: LNS2's first plan (soft PP
+  // and repair, src/solvers/lacam/portfolio.hpp) races LaCAM's on a second
+  // thread, and the first plan found goes to the anytime phase. It wins on
+  // narrow maps (warehouse-10-20-10-2-1, 50 agents: LNS2 5/5 in 1.1 s, LaCAM
+  // 14/25 in 10 s). Only where agents x states <= portfolio_max_work, as
+  // LNS2 builds tables of its own (2 bytes per state: 128 MB at 2^26).
+  bool portfolio = true;
+  std::size_t portfolio_max_work = std::size_t{1} << 26;
 };
 
 struct Lns2Params {

@@ -224,6 +224,7 @@ Result Search::run() {
   progress_.note("distance tables ready");
   add_node({instance_->starts}, -1);
   while (!open_.empty()) {
+    if (race_ != nullptr && race_->lns2_won()) return adopt(race_->take_lns2_plan(), race_->lns2_ms());
     if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
     const std::int32_t id = open_.back();
     if (is_goal(id)) return solved(id);
@@ -256,7 +257,14 @@ void Search::step(std::int32_t id) {
 
 Result solve(const Instance& instance, const SolveOptions& options) {
   auto search = std::make_unique<detail::Search>(instance, options);
-  Result result = search->run();
+  Result result;
+  if (portfolio_applies(instance, options)) {
+    FirstPlanRace race(options);
+    search->set_race(&race);
+    result = race.run(instance, [&search] { return search->run(); });
+  } else {
+    result = search->run();
+  }
   // The explored configurations and the generator's caches can be hundreds
   // of MB: freed off the critical path, so the result is not held up (SPEC 7).
   release_in_background(std::move(search));

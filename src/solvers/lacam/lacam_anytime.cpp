@@ -27,6 +27,7 @@ void Search::star_record(const std::vector<Config>& edge, std::int32_t parent, s
 
 // The first solution; with --anytime, improved until the deadline (anytime.hpp).
 Result Search::solved(std::int32_t goal) {
+  if (race_ != nullptr && !race_->claim_for_lacam()) return adopt(race_->take_lns2_plan(), race_->lns2_ms());
   std::vector<Config> plan = backtrack(goal);
   if (!options_->params.lacam.anytime) return finish(SolveStatus::kSolved, std::move(plan));
   const double first_ms = options_->deadline.elapsed_ms();
@@ -40,6 +41,14 @@ Result Search::solved(std::int32_t goal) {
   Stats extra;
   improve(*instance_, dist_, *options_, first_ms, star_on_ ? &port : nullptr, plan, extra);
   extra.set("star_rewirings", star_.rewirings());
+  Result result = finish(SolveStatus::kSolved, std::move(plan));
+  for (const auto& [key, value] : extra.entries()) result.stats.set(key, value);
+  return result;
+}
+
+Result Search::adopt(std::vector<Config> plan, double first_ms) {
+  Stats extra;
+  improve(*instance_, dist_, *options_, first_ms, nullptr, plan, extra);
   Result result = finish(SolveStatus::kSolved, std::move(plan));
   for (const auto& [key, value] : extra.entries()) result.stats.set(key, value);
   return result;

@@ -13,6 +13,7 @@
 #include "mawpf/solvers/solver.hpp"
 #include "solvers/lacam/progress.hpp"
 #include "solvers/lacam/lacam_star.hpp"
+#include "solvers/lacam/portfolio.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
 #include "solvers/solver_setup.hpp"
 
@@ -43,6 +44,8 @@ class Search {
  public:
   Search(const Instance& instance, const SolveOptions& options);
   Result run();
+  // Races LNS2 for the first solution (portfolio.hpp); not owned.
+  void set_race(FirstPlanRace* race) { race_ = race; }
 
  private:
   // Packed configurations: node k is configs_[k*n .. k*n+n).
@@ -66,6 +69,8 @@ class Search {
                    bool known);
   void step(std::int32_t id);
   Result solved(std::int32_t goal);
+  // LNS2's plan won the race: refined as the first solution (no LaCAM*).
+  Result adopt(std::vector<Config> plan, double first_ms);
   std::vector<Config> star_search(long long budget, long long best_soc);
   void watch_progress(std::int32_t created);
   ProgressSnapshot snapshot() const;
@@ -121,6 +126,7 @@ class Search {
   StarGraph star_;
   std::int32_t goal_id_ = -1;
   std::int64_t reported_g_ = 0;  // g of the goal when last handed out
+  FirstPlanRace* race_ = nullptr;
 };
 
 }  // namespace mawpf::lacam::detail
