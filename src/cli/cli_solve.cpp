@@ -93,6 +93,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                       "lacam --anytime: LNS2 races LaCAM for the first plan on a second thread (1) or not (0)")
            ->capture_default_str(),
        {"lacam"});
+  bind(app.add_option("--refine-parallel", f.params.lacam.parallel_refine,
+                      "lacam --anytime: a second refiner on a second thread, bounded by time (1) or not (0)")
+           ->capture_default_str(),
+       {"lacam"});
   bind(app.add_option("--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
                       "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)")
            ->capture_default_str(),

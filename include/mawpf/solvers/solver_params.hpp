@@ -109,6 +109,12 @@ struct LacamParams {
   // LNS2 builds tables of its own (2 bytes per state: 128 MB at 2^26).
   bool portfolio = true;
   std::size_t portfolio_max_work = std::size_t{1} << 26;
+  // After the first solution, bounded by time, with threads >= 2 and within
+  // portfolio_max_work (its own tables): a second refiner on the second core
+  // (src/solvers/lacam/second_refiner.hpp); every refine_epoch_ms the worse of
+  // the two refiners takes the better one's plan.
+  bool parallel_refine = true;
+  double refine_epoch_ms = 200;
 };
 
 struct Lns2Params {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "solvers/lacam/refiner.hpp"
+#include "solvers/lacam/second_refiner.hpp"
 
 namespace mawpf::lacam {
 
@@ -63,7 +64,9 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
   constexpr std::int64_t kExpansionMark = 5'000'000;
   std::int64_t next_mark = kExpansionMark;
   std::string work_curve;
-  while (!deadline.expired() && (by_time || rounds < params.anytime_iterations)) {
+  // One round: star_quantum LaCAM* iterations when it is LaCAM*'s turn, then
+  // one refinement iteration; false when both have nothing left to do.
+  auto round = [&] {
     const bool star_turn = !by_time || refine_done_or_absent(refiner) ||
                            star_ms <= params.star_share * (star_ms + refine_ms);
     if (!star_done && star_turn) {
@@ -94,7 +97,37 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
       }
     }
     ++rounds;
-    if (star_done && refine_done_or_absent(refiner)) break;
+    return !(star_done && refine_done_or_absent(refiner));
+  };
+  // With a second refiner: epochs, after each the worse refiner takes the
+  // better one's plan. Without: one epoch up to the deadline (as before).
+  std::optional<SecondRefiner> second;
+  if (refiner && second_refiner_applies(instance, options)) {
+    second.emplace(instance, params, options.seed ^ 0x7365636f6e643221ULL);
+    second->adopt(plan);
+  }
+  long long exchanges = 0;
+  bool more = true;
+  while (more && !deadline.expired() && (by_time || rounds < params.anytime_iterations)) {
+    const Deadline epoch_end = second ? deadline.sooner(params.refine_epoch_ms) : deadline;
+    if (second) second->start(epoch_end);
+    while (more && !epoch_end.expired() && (by_time || rounds < params.anytime_iterations)) {
+      more = round();
+    }
+    if (!second) continue;
+    second->join();
+    if (!second->ready() || second->failed()) continue;
+    if (second->soc() < refiner->soc()) {
+      refiner->load(second->plan());
+      ++exchanges;
+      more = true;
+    } else if (refiner->soc() < second->soc()) {
+      second->adopt(refiner->plan());
+    }
+    if (refiner->soc() < best) {
+      best = refiner->soc();
+      sample();
+    }
   }
   if (refiner && refiner->soc() <= best) plan = refiner->plan();
   stats.set("soc_over_time", curve);
@@ -110,6 +143,13 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
     stats.set("refine_wasted_expansions", static_cast<long long>(refiner->wasted_expansions()));
     stats.set("refine_weights", refiner->weights());
     stats.set("soc_over_expansions", work_curve);
+  }
+  if (second) {
+    const Refiner* r2 = second->refiner();
+    stats.set("refine2_iterations", r2 != nullptr ? r2->iterations() : 0LL);
+    stats.set("refine2_improvements", r2 != nullptr ? r2->improvements() : 0LL);
+    stats.set("refine_exchanges", exchanges);
+    if (second->failed()) stats.set("refine2_error", std::string("stopped by an exception"));
   }
 }
 

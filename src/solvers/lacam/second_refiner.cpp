@@ -1,0 +1,53 @@
+#include "solvers/lacam/second_refiner.hpp"
+
+#include <utility>
+
+namespace mawpf::lacam {
+
+bool second_refiner_applies(const Instance& instance, const SolveOptions& options) {
+  const LacamParams& p = options.params.lacam;
+  const std::size_t work =
+      instance.model->num_states() * static_cast<std::size_t>(instance.num_agents());
+  return p.anytime && p.parallel_refine && p.anytime_iterations <= 0 &&
+         p.anytime_mode != AnytimeMode::kStar && options.threads >= 2 &&
+         work <= p.portfolio_max_work;
+}
+
+SecondRefiner::SecondRefiner(const Instance& instance, const LacamParams& params, std::uint64_t seed)
+    : instance_(instance), params_(params), seed_(seed) {}
+
+SecondRefiner::~SecondRefiner() { join(); }
+
+void SecondRefiner::adopt(std::vector<Config> plan) { pending_ = std::move(plan); }
+
+void SecondRefiner::start(const Deadline& epoch_end) {
+  join();
+  if (error_) return;
+  thread_ = std::thread([this, epoch_end] {
+    try {
+      epoch(epoch_end);
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+  });
+}
+
+void SecondRefiner::join() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void SecondRefiner::epoch(const Deadline& epoch_end) {
+  if (!refiner_) {
+    if (!tables_) tables_.emplace(instance_, 0);
+    tables_->warm_up(1, epoch_end);  // resumes where an earlier epoch stopped
+    if (epoch_end.expired()) return;  // the refiner would read unfinished tables
+    refiner_.emplace(instance_, *tables_, params_, seed_);
+  }
+  if (!pending_.empty()) {
+    refiner_->load(pending_);
+    pending_.clear();
+  }
+  while (!epoch_end.expired() && !refiner_->optimal()) refiner_->step(epoch_end);
+}
+
+}  // namespace mawpf::lacam
