@@ -309,7 +309,7 @@ void add_solve_setup_flags(CLI::App& app, SolveFlags& f) {
   app.add_option("-v,--verbose", f.verbosity, "verbosity level (0: silent)")
       ->capture_default_str()
       ->transform(strict_int(0, 9));
-  app.add_option("--threads", f.threads, "threads for the distance tables (default: all cores)")
+  app.add_option("--threads", f.threads, "threads for the distance tables and, with lacam --anytime, a second search thread (default: all cores)")
       ->capture_default_str()
       ->transform(strict_int(1, 1024));
   add_file_flags(app, f.files);

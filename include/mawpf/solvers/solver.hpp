@@ -25,8 +25,9 @@ struct SolveOptions {
   std::uint64_t seed = 0;
   int verbosity = 0;
   SolverParams params;
-  // Threads for the distance-table warm-up (the only parallel part of every
-  // solver); values below 1 count as 1.
+  // Threads for the distance-table warm-up; with lacam --anytime, 2 or more
+  // also give it a second thread (LacamParams::portfolio, parallel_refine).
+  // Values below 1 count as 1.
   int threads = default_threads();
   // Where progress lines go (the CLI sets its error stream); empty: nowhere.
   LogFn log;
