@@ -106,7 +106,7 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
     second.emplace(instance, params, options.seed ^ 0x7365636f6e643221ULL);
     second->adopt(plan);
   }
-  long long exchanges = 0;
+  long long exchanges = 0, merged = 0;
   bool more = true;
   while (more && !deadline.expired() && (by_time || rounds < params.anytime_iterations)) {
     const Deadline epoch_end = second ? deadline.sooner(params.refine_epoch_ms) : deadline;
@@ -117,13 +117,18 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
     if (!second) continue;
     second->join();
     if (!second->ready() || second->failed()) continue;
+    // The better plan, with the other one's cheaper paths merged in where they
+    // fit (the two refiners improve different parts of it), for both.
     if (second->soc() < refiner->soc()) {
+      const std::vector<Config> own = refiner->plan();
       refiner->load(second->plan());
+      merged += refiner->merge(own);
       ++exchanges;
       more = true;
-    } else if (refiner->soc() < second->soc()) {
-      second->adopt(refiner->plan());
+    } else {
+      merged += refiner->merge(second->plan());
     }
+    second->adopt(refiner->plan());
     if (refiner->soc() < best) {
       best = refiner->soc();
       sample();
@@ -149,6 +154,7 @@ void improve(const Instance& instance, DistanceTables& tables, const SolveOption
     stats.set("refine2_iterations", r2 != nullptr ? r2->iterations() : 0LL);
     stats.set("refine2_improvements", r2 != nullptr ? r2->improvements() : 0LL);
     stats.set("refine_exchanges", exchanges);
+    stats.set("refine_merged_soc", merged);
     if (second->failed()) stats.set("refine2_error", std::string("stopped by an exception"));
   }
 }

@@ -83,6 +83,77 @@ std::vector<Config> Refiner::plan() const {
   return out;
 }
 
+bool Refiner::fits(int agent, const Path& path) const {
+  for (std::size_t t = 0; t + 1 < path.size(); ++t) {
+    if (!table_.is_step_free(agent, static_cast<int>(t), path[t], path[t + 1])) return false;
+  }
+  return table_.earliest_hold_time(agent, path.back().cell) <= static_cast<int>(path.size()) - 1;
+}
+
+// Replaces the paths of `agents` by `paths` when each fits after the ones
+// before it and their cost is lower; else leaves everything as it was.
+bool Refiner::try_paths(const std::vector<int>& agents, const std::vector<Path>& paths) {
+  long long old_cost = 0, new_cost = 0;
+  std::vector<Path> old_paths;
+  for (int a : agents) {
+    old_cost += costs_[a];
+    old_paths.push_back(pool_.take_path(a));
+    table_.remove_path(a, old_paths.back());
+  }
+  std::size_t placed = 0;
+  for (; placed < agents.size() && fits(agents[placed], paths[placed]); ++placed) {
+    new_cost += path_cost(paths[placed]);
+    commit(agents[placed], paths[placed]);
+  }
+  const bool better = placed == agents.size() && new_cost < old_cost;
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    const int a = agents[k];
+    if (!better) {
+      if (k < placed) table_.remove_path(a, pool_.take_path(a));
+      commit(a, std::move(old_paths[k]));
+    }
+    costs_[a] = path_cost(pool_.path(a));
+  }
+  if (better) soc_ += new_cost - old_cost;
+  return better;
+}
+
+long long Refiner::merge(const std::vector<Config>& other) {
+  if (!at_best_) load(plan());
+  const std::vector<int> other_costs = agent_costs(other, instance_.goals);
+  std::vector<Path> paths(n_);
+  std::vector<int> differing, cheaper;
+  for (int i = 0; i < n_; ++i) {
+    for (int t = 0; t <= other_costs[i]; ++t) paths[i].push_back(other[t][i]);
+    if (paths[i] == pool_.path(i)) continue;
+    differing.push_back(i);
+    if (other_costs[i] < costs_[i]) cheaper.push_back(i);
+  }
+  // Largest gains first.
+  std::stable_sort(cheaper.begin(), cheaper.end(), [&](int a, int b) {
+    return costs_[a] - other_costs[a] > costs_[b] - other_costs[b];
+  });
+  const long long before = soc_;
+  std::vector<char> taken(n_, 0);
+  for (int x : cheaper) {
+    if (taken[x]) continue;
+    if (try_paths({x}, {paths[x]})) {
+      taken[x] = 1;
+      continue;
+    }
+    for (int y : differing) {
+      if (y == x || taken[y]) continue;
+      if (try_paths({x, y}, {paths[x], paths[y]})) {
+        taken[x] = taken[y] = 1;
+        break;
+      }
+    }
+  }
+  best_soc_ = soc_;
+  optimal_ = false;
+  return before - soc_;
+}
+
 // The most delayed agent (c_i - c*_i) that was not a seed since the last
 // reset; -1 when no agent is delayed. A seed delayed by thousands of steps
 // whose neighbourhood hit the expansion cap is taken again at once, while its

@@ -46,6 +46,12 @@ class Refiner {
   long long soc() const { return best_soc_; }
   // The best solution as Q_0..Q_k (agents that arrived early wait at their goals).
   std::vector<Config> plan() const;
+  // Makes the best plan the current one and takes `other`'s paths (a solution
+  // of the same instance, e.g. another refiner's) where they are cheaper and
+  // fit among the current paths: one agent at a time, else together with one
+  // other agent whose path differs there too (an improvement of two agents).
+  // Returns the SoC gained.
+  long long merge(const std::vector<Config>& other);
 
   long long iterations() const { return iterations_; }
   long long improvements() const { return improvements_; }
@@ -70,6 +76,10 @@ class Refiner {
   static constexpr int kHugeDelay = 1000;
   static constexpr int kCapGrowthSteps = 3;
   void commit(int agent, Path path);
+  // `path` for `agent` collides with no reserved path (the agent's own out of
+  // the table) and its goal-hold from the path's end is not crossed later.
+  bool fits(int agent, const Path& path) const;
+  bool try_paths(const std::vector<int>& agents, const std::vector<Path>& paths);
   bool replan(const std::vector<int>& order, long long old_soc, const Deadline& deadline,
               long long& new_soc);
   long long allowed_increase();

@@ -1,0 +1,96 @@
+// Refiner::merge and the second refiner (lacam --anytime on two threads).
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "mawpf/io/scenario.hpp"
+#include "mawpf/solvers/lacam.hpp"
+#include "mawpf/validate/validator.hpp"
+#include "solvers/lacam/refiner.hpp"
+#include "solvers/lacam/second_refiner.hpp"
+#include "test_util.hpp"
+
+namespace mawpf {
+namespace {
+
+long long plan_soc(const Instance& instance, const std::vector<Config>& plan) {
+  const std::vector<int> costs = agent_costs(plan, instance.goals);
+  return std::accumulate(costs.begin(), costs.end(), 0LL);
+}
+
+void expect_valid_plan(const Instance& instance, const std::vector<Config>& plan) {
+  const ValidationReport report = validate_plan(instance, plan);
+  EXPECT_TRUE(report.valid()) << report.violation->message;
+}
+
+struct Solved {
+  Instance instance;
+  std::vector<Config> first;  // LaCAM's first plan
+};
+
+Solved crowded() {
+  Solved s{generate_instance(testing::shared_map("empty-32-32"), 120, ModelParams{}, 7), {}};
+  const Result r = lacam::solve(s.instance, testing::solve_options(7, 60000));
+  EXPECT_EQ(r.status, SolveStatus::kSolved);
+  s.first = r.plan;
+  return s;
+}
+
+// Two refiners improve copies of one plan with different seeds; merging one's
+// plan into the other's gives a valid plan no worse than the base, and
+// merging into the untouched first plan takes back a gain of the other's.
+TEST(RefinerMerge, MergedPlanIsValidAndNoWorse) {
+  const Solved s = crowded();
+  const Deadline deadline(60000);
+  const LacamParams params;
+  DistanceTables tables_a(s.instance), tables_b(s.instance);
+  lacam::Refiner a(s.instance, tables_a, params, 1), b(s.instance, tables_b, params, 2);
+  a.load(s.first);
+  b.load(s.first);
+  for (int k = 0; k < 300; ++k) b.step(deadline);
+  ASSERT_LT(b.soc(), plan_soc(s.instance, s.first));
+
+  const long long gain_into_first = a.merge(b.plan());
+  EXPECT_GT(gain_into_first, 0);
+  EXPECT_EQ(a.soc(), plan_soc(s.instance, s.first) - gain_into_first);
+  EXPECT_EQ(plan_soc(s.instance, a.plan()), a.soc());
+  expect_valid_plan(s.instance, a.plan());
+
+  for (int k = 0; k < 300; ++k) a.step(deadline);
+  for (int k = 0; k < 300; ++k) b.step(deadline);
+  const long long a_before = a.soc();
+  a.merge(b.plan());
+  EXPECT_LE(a.soc(), a_before);
+  EXPECT_EQ(plan_soc(s.instance, a.plan()), a.soc());
+  expect_valid_plan(s.instance, a.plan());
+}
+
+// Merging a plan into itself changes nothing.
+TEST(RefinerMerge, SamePlanGainsNothing) {
+  const Solved s = crowded();
+  DistanceTables tables(s.instance);
+  lacam::Refiner a(s.instance, tables, LacamParams{}, 1);
+  a.load(s.first);
+  EXPECT_EQ(a.merge(s.first), 0);
+  EXPECT_EQ(plan_soc(s.instance, a.plan()), plan_soc(s.instance, s.first));
+}
+
+// The second refiner runs in epochs on its own thread and reports its plan.
+TEST(RefinerMerge, SecondRefinerEpochs) {
+  const Solved s = crowded();
+  lacam::SecondRefiner second(s.instance, LacamParams{}, 5);
+  second.adopt(s.first);
+  const Deadline deadline(60000);
+  for (int epoch = 0; epoch < 3; ++epoch) {
+    second.start(deadline.sooner(150));
+    second.join();
+  }
+  ASSERT_TRUE(second.ready());
+  EXPECT_FALSE(second.failed());
+  EXPECT_LE(second.soc(), plan_soc(s.instance, s.first));
+  expect_valid_plan(s.instance, second.plan());
+  EXPECT_GT(second.refiner()->iterations(), 0);
+}
+
+}  // namespace
+}  // namespace mawpf
