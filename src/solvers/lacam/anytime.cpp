@@ -10,153 +10,202 @@
 
 namespace mawpf::lacam {
 
-namespace {
-bool refine_done_or_absent(const std::optional<Refiner>& refiner) {
-  return !refiner || refiner->optimal();
-}
-}  // namespace
-
 long long sum_of_costs(const std::vector<Config>& plan, const Config& goals) {
   const std::vector<int> costs = agent_costs(plan, goals);
   return std::accumulate(costs.begin(), costs.end(), 0LL);
 }
 
-void improve(const Instance& instance, DistanceTables& tables, const SolveOptions& options,
-             double first_ms, const StarPort* star, std::vector<Config>& plan, Stats& stats) {
-  const LacamParams& params = options.params.lacam;
-  const Deadline& deadline = options.deadline;
-  const bool use_star = star != nullptr && params.anytime_mode != AnytimeMode::kRefine;
-  const bool use_refine = params.anytime_mode != AnytimeMode::kStar;
-  long long best = sum_of_costs(plan, instance.goals);
-  stats.set("first_solution_ms", first_ms);
-  stats.set("first_solution_soc", best);
-  std::string curve = std::to_string(static_cast<long long>(first_ms)) + ":" + std::to_string(best);
-  auto sample = [&] {
-    curve += ";" + std::to_string(static_cast<long long>(deadline.elapsed_ms())) + ":" +
-             std::to_string(best);
-  };
-  std::optional<DistanceTables> exact_tables;  // the refiner's own (TableParams::refine_exact_work)
-  std::optional<Refiner> refiner;
-  if (use_refine) {
-    DistanceTables* refine_tables = &tables;
-    const std::size_t work = instance.model->num_states() * static_cast<std::size_t>(instance.num_agents());
-    if (tables.exact_radius() > 0 && work <= options.params.tables.refine_exact_work) {
-      exact_tables.emplace(instance, 0);
-      exact_tables->warm_up(std::max(1, options.threads), deadline);
-      refine_tables = &*exact_tables;
-    }
-    // A warm-up cut short by the deadline leaves tables unfinished, and the
-    // refiner reads every agent's c*_i when it is made: past the deadline.
-    if (!deadline.expired()) {
-      refiner.emplace(instance, *refine_tables, params, options.seed);
-      refiner->load(plan);
-    }
+namespace {
+
+// The anytime phase of one run: the state that improve() carries between
+// rounds, epochs and the stats at the end.
+class AnytimeLoop {
+ public:
+  AnytimeLoop(const Instance& instance, DistanceTables& tables, const SolveOptions& options,
+              const StarPort* star, std::vector<Config>& plan)
+      : instance_(instance),
+        options_(options),
+        params_(options.params.lacam),
+        deadline_(options.deadline),
+        star_(star),
+        plan_(plan),
+        by_time_(params_.anytime_iterations <= 0),
+        star_done_(star == nullptr || params_.anytime_mode == AnytimeMode::kRefine),
+        best_(sum_of_costs(plan, instance.goals)) {
+    if (params_.anytime_mode != AnytimeMode::kStar) make_refiners(tables);
   }
-  long long rounds = 0, star_rounds = 0, star_improvements = 0;
-  bool star_done = !use_star;
+
+  void run(double first_ms, Stats& stats);
+
+ private:
+  void make_refiners(DistanceTables& tables);
+  bool rounds_left() const { return by_time_ || rounds_ < params_.anytime_iterations; }
+  bool refine_done() const { return !refiner_ || refiner_->optimal(); }
+  void sample() {
+    curve_ += ";" + std::to_string(static_cast<long long>(deadline_.elapsed_ms())) + ":" +
+              std::to_string(best_);
+  }
+  bool round();
+  void star_round();
+  void refine_round();
+  void exchange();
+  void write_stats(Stats& stats) const;
+
+  const Instance& instance_;
+  const SolveOptions& options_;
+  const LacamParams& params_;
+  const Deadline& deadline_;
+  const StarPort* star_;
+  std::vector<Config>& plan_;
   // Bounded by the clock, LaCAM* gets star_share of the time (its high-level
-  // iterations cost far more than a refinement iteration); bounded by rounds,
-  // every round runs both, so that the run is reproducible.
-  const bool by_time = params.anytime_iterations <= 0;
-  double star_ms = 0, refine_ms = 0;
+  // iterations cost far more than a refinement iteration); bounded by
+  // rounds, every round runs both, so that the run is reproducible.
+  const bool by_time_;
+  bool star_done_;
+  long long best_;
+  std::string curve_;
+  std::optional<DistanceTables> exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
+  std::optional<Refiner> refiner_;
+  std::optional<SecondRefiner> second_;
+  long long rounds_ = 0, star_rounds_ = 0, star_improvements_ = 0, exchanges_ = 0, merged_ = 0;
+  double star_ms_ = 0, refine_ms_ = 0;
   // The best SoC at every kExpansionMark refinement expansions: a curve over
   // work instead of time, for comparisons on a loaded machine.
-  constexpr std::int64_t kExpansionMark = 5'000'000;
-  std::int64_t next_mark = kExpansionMark;
-  std::string work_curve;
-  // One round: star_quantum LaCAM* iterations when it is LaCAM*'s turn, then
-  // one refinement iteration; false when both have nothing left to do.
-  auto round = [&] {
-    const bool star_turn = !by_time || refine_done_or_absent(refiner) ||
-                           star_ms <= params.star_share * (star_ms + refine_ms);
-    if (!star_done && star_turn) {
-      const double t0 = deadline.elapsed_ms();
-      ++star_rounds;
-      std::vector<Config> found = star->search(std::max(1, params.star_quantum), best);
-      star_done = star->exhausted();
-      const long long soc = found.empty() ? best : sum_of_costs(found, instance.goals);
-      if (soc < best) {
-        best = soc;
-        ++star_improvements;
-        if (refiner) refiner->load(found);
-        plan = std::move(found);
-        sample();
-      }
-      star_ms += deadline.elapsed_ms() - t0;
-    }
-    if (!refine_done_or_absent(refiner)) {
-      const double t0 = deadline.elapsed_ms();
-      if (refiner->step(deadline) && refiner->soc() < best) {
-        best = refiner->soc();
-        sample();
-      }
-      refine_ms += deadline.elapsed_ms() - t0;
-      for (; refiner->expansions() >= next_mark; next_mark += kExpansionMark) {
-        work_curve += (work_curve.empty() ? "" : ";") + std::to_string(next_mark / 1'000'000) +
-                      "M:" + std::to_string(std::min(best, refiner->soc()));
-      }
-    }
-    ++rounds;
-    return !(star_done && refine_done_or_absent(refiner));
-  };
-  // With a second refiner: epochs, after each the worse refiner takes the
-  // better one's plan. Without: one epoch up to the deadline (as before).
-  std::optional<SecondRefiner> second;
-  if (refiner && second_refiner_applies(instance, options)) {
-    second.emplace(instance, params, options.seed ^ 0x7365636f6e643221ULL);
-    second->adopt(plan);
+  static constexpr std::int64_t kExpansionMark = 5'000'000;
+  std::int64_t next_mark_ = kExpansionMark;
+  std::string work_curve_;
+};
+
+void AnytimeLoop::make_refiners(DistanceTables& tables) {
+  DistanceTables* refine_tables = &tables;
+  const std::size_t work = instance_.model->num_states() * static_cast<std::size_t>(instance_.num_agents());
+  if (tables.exact_radius() > 0 && work <= options_.params.tables.refine_exact_work) {
+    exact_tables_.emplace(instance_, 0);
+    exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
+    refine_tables = &*exact_tables_;
   }
-  long long exchanges = 0, merged = 0;
+  // A warm-up cut short by the deadline leaves tables unfinished, and the
+  // refiner reads every agent's c*_i when it is made: past the deadline.
+  if (deadline_.expired()) return;
+  refiner_.emplace(instance_, *refine_tables, params_, options_.seed);
+  refiner_->load(plan_);
+  if (second_refiner_applies(instance_, options_)) {
+    second_.emplace(instance_, params_, options_.seed ^ 0x7365636f6e643221ULL);
+    second_->adopt(plan_);
+  }
+}
+
+void AnytimeLoop::star_round() {
+  const double t0 = deadline_.elapsed_ms();
+  ++star_rounds_;
+  std::vector<Config> found = star_->search(std::max(1, params_.star_quantum), best_);
+  star_done_ = star_->exhausted();
+  const long long soc = found.empty() ? best_ : sum_of_costs(found, instance_.goals);
+  if (soc < best_) {
+    best_ = soc;
+    ++star_improvements_;
+    if (refiner_) refiner_->load(found);
+    plan_ = std::move(found);
+    sample();
+  }
+  star_ms_ += deadline_.elapsed_ms() - t0;
+}
+
+void AnytimeLoop::refine_round() {
+  const double t0 = deadline_.elapsed_ms();
+  if (refiner_->step(deadline_) && refiner_->soc() < best_) {
+    best_ = refiner_->soc();
+    sample();
+  }
+  refine_ms_ += deadline_.elapsed_ms() - t0;
+  for (; refiner_->expansions() >= next_mark_; next_mark_ += kExpansionMark) {
+    work_curve_ += (work_curve_.empty() ? "" : ";") + std::to_string(next_mark_ / 1'000'000) +
+                   "M:" + std::to_string(std::min(best_, refiner_->soc()));
+  }
+}
+
+// One round: star_quantum LaCAM* iterations when it is LaCAM*'s turn, then
+// one refinement iteration; false when both have nothing left to do.
+bool AnytimeLoop::round() {
+  const bool star_turn = !by_time_ || refine_done() ||
+                         star_ms_ <= params_.star_share * (star_ms_ + refine_ms_);
+  if (!star_done_ && star_turn) star_round();
+  if (!refine_done()) refine_round();
+  ++rounds_;
+  return !(star_done_ && refine_done());
+}
+
+// After an epoch: the better refiner's plan, with the other one's cheaper
+// paths merged in where they fit (the two improve different parts of it),
+// for both.
+void AnytimeLoop::exchange() {
+  second_->join();
+  if (!second_->ready() || second_->failed()) return;
+  if (second_->soc() < refiner_->soc()) {
+    const std::vector<Config> own = refiner_->plan();
+    refiner_->load(second_->plan());
+    merged_ += refiner_->merge(own);
+    ++exchanges_;
+  } else {
+    merged_ += refiner_->merge(second_->plan());
+  }
+  second_->adopt(refiner_->plan());
+  if (refiner_->soc() < best_) {
+    best_ = refiner_->soc();
+    sample();
+  }
+}
+
+// With a second refiner: epochs of refine_epoch_ms, each ended by an
+// exchange. Without: one epoch up to the deadline.
+void AnytimeLoop::run(double first_ms, Stats& stats) {
+  stats.set("first_solution_ms", first_ms);
+  stats.set("first_solution_soc", best_);
+  curve_ = std::to_string(static_cast<long long>(first_ms)) + ":" + std::to_string(best_);
   bool more = true;
-  while (more && !deadline.expired() && (by_time || rounds < params.anytime_iterations)) {
-    const Deadline epoch_end = second ? deadline.sooner(params.refine_epoch_ms) : deadline;
-    if (second) second->start(epoch_end);
-    while (more && !epoch_end.expired() && (by_time || rounds < params.anytime_iterations)) {
-      more = round();
-    }
-    if (!second) continue;
-    second->join();
-    if (!second->ready() || second->failed()) continue;
-    // The better plan, with the other one's cheaper paths merged in where they
-    // fit (the two refiners improve different parts of it), for both.
-    if (second->soc() < refiner->soc()) {
-      const std::vector<Config> own = refiner->plan();
-      refiner->load(second->plan());
-      merged += refiner->merge(own);
-      ++exchanges;
-      more = true;
-    } else {
-      merged += refiner->merge(second->plan());
-    }
-    second->adopt(refiner->plan());
-    if (refiner->soc() < best) {
-      best = refiner->soc();
-      sample();
+  while (more && !deadline_.expired() && rounds_left()) {
+    const Deadline epoch_end = second_ ? deadline_.sooner(params_.refine_epoch_ms) : deadline_;
+    if (second_) second_->start(epoch_end);
+    while (more && !epoch_end.expired() && rounds_left()) more = round();
+    if (second_) {
+      exchange();
+      more = more || !refine_done();
     }
   }
-  if (refiner && refiner->soc() <= best) plan = refiner->plan();
-  stats.set("soc_over_time", curve);
-  stats.set("anytime_rounds", rounds);
-  stats.set("star_rounds", star_rounds);
-  stats.set("star_improvements", star_improvements);
-  if (refiner) {
-    stats.set("refine_iterations", refiner->iterations());
-    stats.set("refine_improvements", refiner->improvements());
-    stats.set("refine_worsenings", refiner->worsenings());
-    stats.set("refine_unchanged", refiner->unchanged());
-    stats.set("refine_expansions", static_cast<long long>(refiner->expansions()));
-    stats.set("refine_wasted_expansions", static_cast<long long>(refiner->wasted_expansions()));
-    stats.set("refine_weights", refiner->weights());
-    stats.set("soc_over_expansions", work_curve);
+  if (refiner_ && refiner_->soc() <= best_) plan_ = refiner_->plan();
+  write_stats(stats);
+}
+
+void AnytimeLoop::write_stats(Stats& stats) const {
+  stats.set("soc_over_time", curve_);
+  stats.set("anytime_rounds", rounds_);
+  stats.set("star_rounds", star_rounds_);
+  stats.set("star_improvements", star_improvements_);
+  if (refiner_) {
+    stats.set("refine_iterations", refiner_->iterations());
+    stats.set("refine_improvements", refiner_->improvements());
+    stats.set("refine_worsenings", refiner_->worsenings());
+    stats.set("refine_unchanged", refiner_->unchanged());
+    stats.set("refine_expansions", static_cast<long long>(refiner_->expansions()));
+    stats.set("refine_wasted_expansions", static_cast<long long>(refiner_->wasted_expansions()));
+    stats.set("refine_weights", refiner_->weights());
+    stats.set("soc_over_expansions", work_curve_);
   }
-  if (second) {
-    const Refiner* r2 = second->refiner();
+  if (second_) {
+    const Refiner* r2 = second_->refiner();
     stats.set("refine2_iterations", r2 != nullptr ? r2->iterations() : 0LL);
     stats.set("refine2_improvements", r2 != nullptr ? r2->improvements() : 0LL);
-    stats.set("refine_exchanges", exchanges);
-    stats.set("refine_merged_soc", merged);
-    if (second->failed()) stats.set("refine2_error", std::string("stopped by an exception"));
+    stats.set("refine_exchanges", exchanges_);
+    stats.set("refine_merged_soc", merged_);
+    if (second_->failed()) stats.set("refine2_error", std::string("stopped by an exception"));
   }
+}
+
+}  // namespace
+
+void improve(const Instance& instance, DistanceTables& tables, const SolveOptions& options,
+             double first_ms, const StarPort* star, std::vector<Config>& plan, Stats& stats) {
+  AnytimeLoop(instance, tables, options, star, plan).run(first_ms, stats);
 }
 
 }  // namespace mawpf::lacam
