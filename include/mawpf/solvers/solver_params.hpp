@@ -109,6 +109,11 @@ struct LacamParams {
   // LNS2 builds tables of its own (2 bytes per state: 128 MB at 2^26).
   bool portfolio = true;
   std::size_t portfolio_max_work = std::size_t{1} << 26;
+  // LNS2 starts this long after the run (at most a fifth of the time limit):
+  // where LaCAM finds its plan sooner (random-64-64-20, empty-32-32: ~0.5 s)
+  // the race costs it nothing (started at once, it slowed LaCAM's first plan
+  // by 22% with a free second core and by 81% with two runs at once).
+  double portfolio_delay_ms = 1000;
   // After the first solution, bounded by time, with threads >= 2 and within
   // portfolio_max_work (its own tables): a second refiner on the second core
   // (src/solvers/lacam/second_refiner.hpp); every refine_epoch_ms the worse of

@@ -1,5 +1,7 @@
 #include "solvers/lacam/portfolio.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <string>
 #include <thread>
 
@@ -36,6 +38,11 @@ bool FirstPlanRace::claim_for_lacam() {
 }
 
 void FirstPlanRace::run_lns2(const Instance& instance) {
+  const double delay_ms = std::min(options_.params.lacam.portfolio_delay_ms, 0.2 * options_.deadline.limit_ms());
+  while (options_.deadline.elapsed_ms() < delay_ms && !lns2_options_.deadline.expired()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  if (lns2_options_.deadline.expired()) return;
   try {
     Result result = lns2::solve(instance, lns2_options_);
     if (result.status != SolveStatus::kSolved) return;

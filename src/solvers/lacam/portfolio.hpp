@@ -6,7 +6,9 @@
 // found wins and goes to the anytime phase on the calling thread; the loser
 // stops (LNS2 through a cancelled deadline, LaCAM at its next high-level
 // iteration). LaCAM's own search is unchanged: when it wins, its plan and its
-// LaCAM* graph are the ones it finds alone.
+// LaCAM* graph are the ones it finds alone. LNS2 starts only after
+// LacamParams::portfolio_delay_ms (at most a fifth of the time limit), so
+// that it does not slow LaCAM where LaCAM is quick.
 //
 // Only bounded by time (the winner depends on timing: iteration-bounded runs
 // stay reproducible without it), with threads >= 2, in the anytime modes that
