@@ -1,4 +1,6 @@
 // The race of LaCAM and LNS2 for the first solution (lacam --anytime, portfolio.hpp).
+#include "solvers/lacam/portfolio.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,7 +10,6 @@
 #include "mawpf/io/scenario.hpp"
 #include "mawpf/solvers/lacam.hpp"
 #include "mawpf/validate/validator.hpp"
-#include "solvers/lacam/portfolio.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {
@@ -17,7 +18,8 @@ namespace {
 using testing::stat;
 
 Instance narrow_warehouse(int agents, std::uint64_t seed) {
-  return generate_instance(testing::shared_map("warehouse-10-20-10-2-1"), agents, ModelParams{}, seed);
+  return generate_instance(testing::shared_map("warehouse-10-20-10-2-1"), agents, ModelParams{},
+                           seed);
 }
 
 SolveOptions racing_options(double limit_ms) {
@@ -74,7 +76,8 @@ TEST(Portfolio, LnsPlanWinsWhenLacamHasNone) {
 // A claim by LaCAM stops LNS2 at once: the race returns long before the
 // deadline, with LaCAM named first.
 TEST(Portfolio, LacamClaimStopsLns) {
-  const Instance instance = generate_instance(testing::shared_map("empty-32-32"), 300, ModelParams{}, 5);
+  const Instance instance =
+      generate_instance(testing::shared_map("empty-32-32"), 300, ModelParams{}, 5);
   const SolveOptions options = racing_options(60000);
   lacam::FirstPlanRace race(options);
   const Result r = race.run(instance, [&] {

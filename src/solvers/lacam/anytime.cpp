@@ -64,7 +64,8 @@ class AnytimeLoop {
   bool star_done_;
   long long best_;
   std::string curve_;
-  std::optional<DistanceTables> exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
+  std::optional<DistanceTables>
+      exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
   std::optional<Refiner> refiner_;
   std::optional<SecondRefiner> second_;
   long long rounds_ = 0, star_rounds_ = 0, star_improvements_ = 0, exchanges_ = 0, merged_ = 0;
@@ -78,7 +79,8 @@ class AnytimeLoop {
 
 void AnytimeLoop::make_refiners(DistanceTables& tables) {
   DistanceTables* refine_tables = &tables;
-  const std::size_t work = instance_.model->num_states() * static_cast<std::size_t>(instance_.num_agents());
+  const std::size_t work =
+      instance_.model->num_states() * static_cast<std::size_t>(instance_.num_agents());
   if (tables.exact_radius() > 0 && work <= options_.params.tables.refine_exact_work) {
     exact_tables_.emplace(instance_, 0);
     exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
@@ -127,8 +129,8 @@ void AnytimeLoop::refine_round() {
 // One round: star_quantum LaCAM* iterations when it is LaCAM*'s turn, then
 // one refinement iteration; false when both have nothing left to do.
 bool AnytimeLoop::round() {
-  const bool star_turn = !by_time_ || refine_done() ||
-                         star_ms_ <= params_.star_share * (star_ms_ + refine_ms_);
+  const bool star_turn =
+      !by_time_ || refine_done() || star_ms_ <= params_.star_share * (star_ms_ + refine_ms_);
   if (!star_done_ && star_turn) star_round();
   if (!refine_done()) refine_round();
   ++rounds_;

@@ -9,13 +9,16 @@
 
 namespace mawpf::lacam {
 
-bool portfolio_applies(const Instance& instance, const SolveOptions& options) {
+bool second_thread_allowed(const Instance& instance, const SolveOptions& options) {
   const LacamParams& p = options.params.lacam;
   const std::size_t work =
       instance.model->num_states() * static_cast<std::size_t>(instance.num_agents());
-  return p.anytime && p.portfolio && p.anytime_iterations <= 0 &&
-         p.anytime_mode != AnytimeMode::kStar && options.threads >= 2 &&
-         work <= p.portfolio_max_work;
+  return p.anytime && p.anytime_iterations <= 0 && p.anytime_mode != AnytimeMode::kStar &&
+         options.threads >= 2 && work <= p.portfolio_max_work;
+}
+
+bool portfolio_applies(const Instance& instance, const SolveOptions& options) {
+  return options.params.lacam.portfolio && second_thread_allowed(instance, options);
 }
 
 FirstPlanRace::FirstPlanRace(const SolveOptions& options)
@@ -38,7 +41,8 @@ bool FirstPlanRace::claim_for_lacam() {
 }
 
 void FirstPlanRace::run_lns2(const Instance& instance) {
-  const double delay_ms = std::min(options_.params.lacam.portfolio_delay_ms, 0.2 * options_.deadline.limit_ms());
+  const double delay_ms =
+      std::min(options_.params.lacam.portfolio_delay_ms, 0.2 * options_.deadline.limit_ms());
   while (options_.deadline.elapsed_ms() < delay_ms && !lns2_options_.deadline.expired()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
@@ -76,7 +80,8 @@ Result FirstPlanRace::run(const Instance& instance, const std::function<Result()
   }
   if (lns2_ms_ >= 0) result.stats.set("lns2_first_ms", lns2_ms_);
   if (options_.logs(1)) {
-    options_.log(lns2_first ? "portfolio: LNS2 found the first plan (" + std::to_string(static_cast<long long>(lns2_ms_)) + " ms)"
+    options_.log(lns2_first ? "portfolio: LNS2 found the first plan (" +
+                                  std::to_string(static_cast<long long>(lns2_ms_)) + " ms)"
                             : std::string("portfolio: LNS2 found no plan before LaCAM's"));
   }
   return result;

@@ -23,6 +23,10 @@
 
 namespace mawpf::lacam {
 
+// What both uses of the second thread need (the race and the second
+// refiner): --anytime bounded by time, threads >= 2, a mode that refines,
+// agents x states <= LacamParams::portfolio_max_work.
+bool second_thread_allowed(const Instance& instance, const SolveOptions& options);
 bool portfolio_applies(const Instance& instance, const SolveOptions& options);
 
 class FirstPlanRace {

@@ -2,18 +2,16 @@
 
 #include <utility>
 
+#include "solvers/lacam/portfolio.hpp"
+
 namespace mawpf::lacam {
 
 bool second_refiner_applies(const Instance& instance, const SolveOptions& options) {
-  const LacamParams& p = options.params.lacam;
-  const std::size_t work =
-      instance.model->num_states() * static_cast<std::size_t>(instance.num_agents());
-  return p.anytime && p.parallel_refine && p.anytime_iterations <= 0 &&
-         p.anytime_mode != AnytimeMode::kStar && options.threads >= 2 &&
-         work <= p.portfolio_max_work;
+  return options.params.lacam.parallel_refine && second_thread_allowed(instance, options);
 }
 
-SecondRefiner::SecondRefiner(const Instance& instance, const LacamParams& params, std::uint64_t seed)
+SecondRefiner::SecondRefiner(const Instance& instance, const LacamParams& params,
+                             std::uint64_t seed)
     : instance_(instance), params_(params), seed_(seed) {}
 
 SecondRefiner::~SecondRefiner() { join(); }
@@ -39,7 +37,7 @@ void SecondRefiner::join() {
 void SecondRefiner::epoch(const Deadline& epoch_end) {
   if (!refiner_) {
     if (!tables_) tables_.emplace(instance_, 0);
-    tables_->warm_up(1, epoch_end);  // resumes where an earlier epoch stopped
+    tables_->warm_up(1, epoch_end);   // resumes where an earlier epoch stopped
     if (epoch_end.expired()) return;  // the refiner would read unfinished tables
     refiner_.emplace(instance_, *tables_, params_, seed_);
   }

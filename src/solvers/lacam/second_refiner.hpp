@@ -20,8 +20,8 @@
 
 namespace mawpf::lacam {
 
-// Whether the anytime loop gets a second refiner (threads >= 2, bounded by
-// time, refinement on, agents x states <= LacamParams::portfolio_max_work).
+// Whether the anytime loop gets a second refiner: LacamParams::parallel_refine
+// and second_thread_allowed() (portfolio.hpp).
 bool second_refiner_applies(const Instance& instance, const SolveOptions& options);
 
 class SecondRefiner {
