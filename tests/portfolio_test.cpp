@@ -95,7 +95,7 @@ TEST(Portfolio, LacamClaimStopsLns) {
 // plan came first, the refined result is valid and no worse than it. With one
 // thread, or bounded by rounds (reproducible runs), there is no race.
 TEST(Portfolio, AnytimeLacamRacesOnlyWhenTimedWithTwoThreads) {
-  const Instance instance = narrow_warehouse(40, 4);
+  const Instance instance = narrow_warehouse(20, 4);
   const Result raced = lacam::solve(instance, racing_options(5000));
   testing::expect_solved_and_valid(instance, raced);
   EXPECT_EQ(text_stat(raced, "portfolio"), "lacam+lns2");

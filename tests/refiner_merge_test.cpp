@@ -81,9 +81,12 @@ TEST(RefinerMerge, SecondRefinerEpochs) {
   lacam::SecondRefiner second(s.instance, LacamParams{}, 5);
   second.adopt(s.first);
   const Deadline deadline(60000);
-  for (int epoch = 0; epoch < 3; ++epoch) {
-    second.start(deadline.sooner(150));
+  // Epochs until the refiner exists and has iterated (the first epochs build
+  // its tables; on a slow or instrumented machine that takes several).
+  for (int epoch = 0; epoch < 400; ++epoch) {
+    second.start(deadline.sooner(100));
     second.join();
+    if (second.ready() && second.refiner()->iterations() > 0) break;
   }
   ASSERT_TRUE(second.ready());
   EXPECT_FALSE(second.failed());
