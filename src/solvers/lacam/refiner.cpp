@@ -7,18 +7,9 @@
 #include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/solver.hpp"
 #include "mawpf/util/shuffle.hpp"
+#include "solvers/solver_setup.hpp"
 
 namespace mawpf::lacam {
-namespace {
-
-// Least t from which the path rests at its last state (SPEC 5 cost).
-int path_cost(const Path& p) {
-  int t = static_cast<int>(p.size()) - 1;
-  while (t > 0 && p[t - 1] == p.back()) --t;
-  return t;
-}
-
-}  // namespace
 
 Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamParams& params,
                  std::uint64_t seed)
