@@ -80,9 +80,14 @@ Result FirstPlanRace::run(const Instance& instance, const std::function<Result()
   }
   if (lns2_ms_ >= 0) result.stats.set("lns2_first_ms", lns2_ms_);
   if (options_.logs(1)) {
-    options_.log(lns2_first ? "portfolio: LNS2 found the first plan (" +
-                                  std::to_string(static_cast<long long>(lns2_ms_)) + " ms)"
-                            : std::string("portfolio: LNS2 found no plan before LaCAM's"));
+    std::string line = "portfolio: neither LaCAM nor LNS2 found a plan";
+    if (lns2_first) {
+      line = "portfolio: LNS2 found the first plan (" +
+             std::to_string(static_cast<long long>(lns2_ms_)) + " ms)";
+    } else if (result.status == SolveStatus::kSolved) {
+      line = "portfolio: LaCAM found the first plan";
+    }
+    options_.log(line);
   }
   return result;
 }
