@@ -271,17 +271,28 @@ TEST(LacamAnytime, CommandLineFlags) {
   const std::string scen = dir.path("a.scen"), result = dir.path("r.txt");
   ASSERT_EQ(run_cli({"gen", "-m", map, "-N", "40", "--seed", "2", "-o", scen}).code, 0);
   const auto solve = run_cli({"solve", "-m", map, "-i", scen, "-N", "40", "--anytime",
-                              "--anytime-mode", "refine", "-t", "1", "-o", result});
+                              "--anytime-mode", "refine", "-t", "1", "--threads", "2", "-o", result});
   ASSERT_EQ(solve.code, 0) << solve.err;
   EXPECT_EQ(run_cli({"validate", "-m", map, result, "-i", scen}).code, 0);
   std::ifstream in(result);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("soc_over_time="), std::string::npos);
   EXPECT_NE(text.find("first_solution_ms="), std::string::npos);
+  EXPECT_NE(text.find("portfolio=lacam+lns2"), std::string::npos);  // with two threads
+  const auto one_thread = run_cli({"solve", "-m", map, "-i", scen, "-N", "40", "--anytime",
+                                   "--anytime-portfolio", "0", "--refine-parallel", "0", "-t",
+                                   "1", "-o", result});
+  ASSERT_EQ(one_thread.code, 0) << one_thread.err;
+  std::ifstream in2(result);
+  const std::string text2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text2.find("portfolio="), std::string::npos);
+  EXPECT_EQ(text2.find("refine2_iterations="), std::string::npos);
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"--anytime-mode", "star"},           // without --anytime
         std::vector<std::string>{"--anytime", "--anytime-mode", "x"},  // unknown mode
         std::vector<std::string>{"--anytime", "--solver", "pp"},       // lacam only
+        std::vector<std::string>{"--anytime-portfolio", "0"},          // without --anytime
+        std::vector<std::string>{"--refine-parallel", "0"},            // without --anytime
         std::vector<std::string>{"--anytime", "--refine-anneal", "-1"}}) {  // negative
     std::vector<std::string> args = {"solve", "-m", map, "-i", scen, "-N", "40", "-o", result};
     args.insert(args.end(), bad.begin(), bad.end());
