@@ -97,6 +97,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                       "lacam --anytime: a second refiner on a second thread, bounded by time (1) or not (0)")
            ->capture_default_str(),
        {"lacam"});
+  bind(app.add_option("--refine-epoch-ms", f.params.lacam.refine_epoch_ms,
+                      "lacam --anytime: ms between the two refiners' exchanges of plans (--refine-parallel)")
+           ->capture_default_str()
+           ->transform(strict_double(1.0, 1e6)),
+       {"lacam"});
   bind(app.add_option("--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
                       "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)")
            ->capture_default_str(),
