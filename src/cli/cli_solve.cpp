@@ -25,6 +25,8 @@ namespace {
 void add_solver_flags(CLI::App& app, SolveFlags& f) {
   const std::set<std::string> pibt_like = {"pibt", "lacam"};
   auto bind = [&](CLI::Option* opt, std::set<std::string> solvers) { f.solver_flags.push_back({opt, solvers}); };
+  // The tunables of lacam --anytime: shown with their defaults, lacam only.
+  auto anytime_option = [&](CLI::Option* opt) { bind(opt->capture_default_str(), {"lacam"}); };
   app.add_option("--exact-radius", f.params.tables.exact_radius,
                  "distance tables exact up to this many steps from the goal, estimated beyond (0: exact; "
                  "-1: " + std::to_string(f.params.tables.auto_radius) + " when agents x states > 2^" +
@@ -64,86 +66,52 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   bind(app.add_flag("--anytime", f.params.lacam.anytime,
                     "lacam: after the first solution, improve sum-of-costs until the time limit"),
        {"lacam"});
-  bind(app.add_option("--anytime-mode", f.anytime_mode,
-                      "lacam --anytime: star (LaCAM*), refine (LNS on the plan) or both")
-           ->capture_default_str()
-           ->check(CLI::IsMember({"star", "refine", "both"})),
-       {"lacam"});
-  bind(app.add_option("--anytime-iterations", f.params.lacam.anytime_iterations,
-                      "lacam --anytime: stop after this many rounds (0: at the time limit)")
-           ->capture_default_str()
-           ->transform(strict_int(0, 1 << 30)),
-       {"lacam"});
-  bind(app.add_option("--refine-neighbor-size", f.params.lacam.refine_neighbor_size,
-                      "lacam --anytime: agents replanned per refinement iteration")
-           ->capture_default_str()
-           ->transform(strict_int(1, 1 << 20)),
-       {"lacam"});
-  bind(app.add_option("--refine-slack", f.params.lacam.refine_slack,
-                      "lacam --anytime: steps a replanned agent may lose (-1: any)")
-           ->capture_default_str()
-           ->transform(strict_int(-1, 1 << 20)),
-       {"lacam"});
-  bind(app.add_option("--anytime-star-share", f.params.lacam.star_share,
-                      "lacam --anytime: share of the time for LaCAM* when bounded by time")
-           ->capture_default_str()
-           ->transform(strict_double(0.0, 1.0)),
-       {"lacam"});
-  bind(app.add_option("--anytime-portfolio", f.params.lacam.portfolio,
-                      "lacam --anytime: LNS2 races LaCAM for the first plan on a second thread (1) or not (0)")
-           ->capture_default_str(),
-       {"lacam"});
-  bind(app.add_option("--refine-parallel", f.params.lacam.parallel_refine,
-                      "lacam --anytime: a second refiner on a second thread, bounded by time (1) or not (0)")
-           ->capture_default_str(),
-       {"lacam"});
-  bind(app.add_option("--refine-epoch-ms", f.params.lacam.refine_epoch_ms,
-                      "lacam --anytime: ms between the two refiners' exchanges of plans (--refine-parallel)")
-           ->capture_default_str()
-           ->transform(strict_double(1.0, 1e6)),
-       {"lacam"});
-  bind(app.add_option("--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
-                      "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)")
-           ->capture_default_str(),
-       {"lacam"});
-  bind(app.add_option("--refine-cap-growth", f.params.lacam.refine_cap_growth,
-                      "lacam --anytime: factor up to which stagnation raises the expansion cap (1: off)")
-           ->capture_default_str()
-           ->transform(strict_int(1, 1 << 20)),
-       {"lacam"});
-  bind(app.add_option("--refine-anneal", f.params.lacam.refine_anneal,
-                      "lacam --anytime: mean of the random SoC increase an iteration may make (0: none)")
-           ->capture_default_str()
-           ->transform(strict_double(0.0, 1000.0)),
-       {"lacam"});
-  bind(app.add_option("--refine-size-levels", f.params.lacam.refine_size_levels,
-                      "lacam --anytime: neighbourhood sizes N*2^k (k < levels) chosen adaptively (1: N only)")
-           ->capture_default_str()
-           ->transform(strict_int(1, 8)),
-       {"lacam"});
-  bind(app.add_option("--refine-kind-share", f.params.lacam.refine_kind_share,
-                      "lacam --anytime: least probability of each neighbourhood kind (0: by weight only)")
-           ->capture_default_str()
-           ->transform(strict_double(0.0, 0.25)),
-       {"lacam"});
-  bind(app.add_option("--refine-repeat-seed", f.params.lacam.refine_repeat_seed,
-                      "lacam --anytime: after a gain, the same seed again (1) or the next delayed agent (0)")
-           ->capture_default_str(),
-       {"lacam"});
-  bind(app.add_option("--refine-skip-unchanged", f.params.lacam.refine_skip_unchanged,
-                      "lacam --anytime: end an iteration when the seed keeps its old path (1) or not (0)")
-           ->capture_default_str(),
-       {"lacam"});
-  bind(app.add_option("--refine-weight", f.params.lacam.refine_weight,
-                      "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
-           ->capture_default_str()
-           ->transform(strict_double(1.0, 100.0)),
-       {"lacam"});
-  bind(app.add_option("--refine-max-expansions", f.params.lacam.refine_max_expansions,
-                      "lacam --anytime: expansions of one replanning search (0: no cap)")
-           ->capture_default_str()
-           ->transform(strict_int(0, 1LL << 40)),
-       {"lacam"});
+  anytime_option(app.add_option("--anytime-mode", f.anytime_mode,
+                                "lacam --anytime: star (LaCAM*), refine (LNS on the plan) or both")
+                     ->check(CLI::IsMember({"star", "refine", "both"})));
+  anytime_option(app.add_option("--anytime-iterations", f.params.lacam.anytime_iterations,
+                                "lacam --anytime: stop after this many rounds (0: at the time limit)")
+                     ->transform(strict_int(0, 1 << 30)));
+  anytime_option(app.add_option("--refine-neighbor-size", f.params.lacam.refine_neighbor_size,
+                                "lacam --anytime: agents replanned per refinement iteration")
+                     ->transform(strict_int(1, 1 << 20)));
+  anytime_option(app.add_option("--refine-slack", f.params.lacam.refine_slack,
+                                "lacam --anytime: steps a replanned agent may lose (-1: any)")
+                     ->transform(strict_int(-1, 1 << 20)));
+  anytime_option(app.add_option("--anytime-star-share", f.params.lacam.star_share,
+                                "lacam --anytime: share of the time for LaCAM* when bounded by time")
+                     ->transform(strict_double(0.0, 1.0)));
+  anytime_option(app.add_option("--anytime-portfolio", f.params.lacam.portfolio,
+                                "lacam --anytime: LNS2 races LaCAM for the first plan on a second thread (1) or not (0)"));
+  anytime_option(app.add_option("--refine-parallel", f.params.lacam.parallel_refine,
+                                "lacam --anytime: a second refiner on a second thread, bounded by time (1) or not (0)"));
+  anytime_option(app.add_option("--refine-epoch-ms", f.params.lacam.refine_epoch_ms,
+                                "lacam --anytime: ms between the two refiners' exchanges of plans (--refine-parallel)")
+                     ->transform(strict_double(1.0, 1e6)));
+  anytime_option(app.add_option("--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
+                                "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)"));
+  anytime_option(app.add_option("--refine-cap-growth", f.params.lacam.refine_cap_growth,
+                                "lacam --anytime: factor up to which stagnation raises the expansion cap (1: off)")
+                     ->transform(strict_int(1, 1 << 20)));
+  anytime_option(app.add_option("--refine-anneal", f.params.lacam.refine_anneal,
+                                "lacam --anytime: mean of the random SoC increase an iteration may make (0: none)")
+                     ->transform(strict_double(0.0, 1000.0)));
+  anytime_option(app.add_option("--refine-size-levels", f.params.lacam.refine_size_levels,
+                                "lacam --anytime: neighbourhood sizes N*2^k (k < levels) chosen adaptively (1: N only)")
+                     ->transform(strict_int(1, 8)));
+  anytime_option(app.add_option("--refine-kind-share", f.params.lacam.refine_kind_share,
+                                "lacam --anytime: least probability of each neighbourhood kind (0: by weight only)")
+                     ->transform(strict_double(0.0, 0.25)));
+  anytime_option(app.add_option("--refine-repeat-seed", f.params.lacam.refine_repeat_seed,
+                                "lacam --anytime: after a gain, the same seed again (1) or the next delayed agent (0)"));
+  anytime_option(app.add_option("--refine-skip-unchanged", f.params.lacam.refine_skip_unchanged,
+                                "lacam --anytime: end an iteration when the seed keeps its old path (1) or not (0)"));
+  anytime_option(app.add_option("--refine-weight", f.params.lacam.refine_weight,
+                                "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
+                     ->transform(strict_double(1.0, 100.0)));
+  anytime_option(app.add_option("--refine-max-expansions", f.params.lacam.refine_max_expansions,
+                                "lacam --anytime: expansions of one replanning search (0: no cap)")
+                     ->transform(strict_int(0, 1LL << 40)));
   bind(app.add_option("--neighborhood", f.neighborhood,
                       "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
            ->capture_default_str()
