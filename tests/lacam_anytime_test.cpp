@@ -170,9 +170,7 @@ TEST(LacamAnytime, WeightedSpaceTimeAStar) {
     EXPECT_GE(cost, table.earliest_hold_time(a, instance.goals[a].cell));
     EXPECT_EQ(w.path.front(), instance.starts[a]);
     EXPECT_EQ(w.path.back(), instance.goals[a]);
-    for (std::size_t t = 0; t + 1 < w.path.size(); ++t) {
-      EXPECT_TRUE(table.is_step_free(a, static_cast<int>(t), w.path[t], w.path[t + 1]));
-    }
+    EXPECT_TRUE(table.path_fits(a, w.path));
     // Below the optimum there is no path, weighted or not.
     const AStarResult none = space_time_astar(*instance.model, tables.agent(a), table, a,
                                               instance.starts[a], Deadline(),
@@ -186,9 +184,7 @@ TEST(LacamAnytime, WeightedSpaceTimeAStar) {
     ASSERT_EQ(j.status, AStarStatus::kFound);
     EXPECT_GE(static_cast<int>(j.path.size()) - 1, table.earliest_hold_time(a, instance.goals[a].cell));
     EXPECT_EQ(j.path.back(), instance.goals[a]);
-    for (std::size_t t = 0; t + 1 < j.path.size(); ++t) {
-      EXPECT_TRUE(table.is_step_free(a, static_cast<int>(t), j.path[t], j.path[t + 1]));
-    }
+    EXPECT_TRUE(table.path_fits(a, j.path));
     plain_expansions += plain.expansions;
     weighted_expansions += w.expansions;
     ++found;

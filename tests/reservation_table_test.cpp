@@ -100,6 +100,29 @@ TEST(ReservationTable, LastReservedStepAndEarliestHoldTime) {
   EXPECT_EQ(table.max_time(), 4);
 }
 
+// path_fits: every step free, and the goal-hold not crossed afterwards.
+TEST(ReservationTable, PathFitsChecksEveryStepAndTheGoalHold) {
+  const Grid grid = corridor(8);
+  MotionModel model(grid, params(FollowerMode::kForbid));
+  ReservationTable table(model);
+  const Path pass = {st(0, kEast, 0), st(0, kEast, 1), st(1, kEast, 2), st(3, kEast, 1),
+                     st(4, kEast, 0)};
+  table.reserve_path(0, pass);
+  // Resting at cell 6 all along: free, and nobody crosses 6 later.
+  EXPECT_TRUE(table.path_fits(1, {st(6, kWest, 0)}));
+  // Ending at cell 2 at step 0: agent 0 sweeps it at step 2, after the hold starts.
+  EXPECT_FALSE(table.path_fits(1, {st(2, kWest, 0)}));
+  // Resting at cell 2 until step 3 and ending there: agent 0's speed-2 step 2
+  // (cells 1 -> 3) crosses it.
+  EXPECT_FALSE(table.path_fits(1, {st(2, kWest, 0), st(2, kWest, 0), st(2, kWest, 0), st(2, kWest, 0)}));
+  // Moving into cell 4 while agent 0 holds it from step 4 on.
+  EXPECT_FALSE(table.path_fits(1, {st(6, kWest, 0), st(6, kWest, 1), st(5, kWest, 1),
+                                   st(4, kWest, 0)}));
+  // Agent 0's own path fits once it is out of the table.
+  table.remove_path(0, pass);
+  EXPECT_TRUE(table.path_fits(0, pass));
+}
+
 TEST(ReservationTable, RemovePathRestoresTheEmptyTable) {
   const Grid grid = corridor(8);
   MotionModel model(grid, params(FollowerMode::kAllow));

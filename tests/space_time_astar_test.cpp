@@ -45,9 +45,7 @@ TEST(SpaceTimeAStar, WorkspaceGivesTheSameSearches) {
       EXPECT_EQ(fresh.generated, kept.generated);
       ASSERT_EQ(kept.status, AStarStatus::kFound);
       EXPECT_EQ(kept.path.back(), instance.goals[a]);
-      for (std::size_t t = 0; t + 1 < kept.path.size(); ++t) {
-        EXPECT_TRUE(table.is_step_free(a, static_cast<int>(t), kept.path[t], kept.path[t + 1]));
-      }
+      EXPECT_TRUE(table.path_fits(a, kept.path));
     }
     table.reserve_path(a, plain.path);
   }

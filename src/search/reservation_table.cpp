@@ -172,6 +172,13 @@ int ReservationTable::count_conflicts(int agent, int t, const AgentState& from,
 
 int ReservationTable::last_reserved_step(int cell) const { return last_step(cell); }
 
+bool ReservationTable::path_fits(int agent, const Path& path) const {
+  for (std::size_t t = 0; t + 1 < path.size(); ++t) {
+    if (!is_step_free(agent, static_cast<int>(t), path[t], path[t + 1])) return false;
+  }
+  return earliest_hold_time(agent, path.back().cell) <= static_cast<int>(path.size()) - 1;
+}
+
 int ReservationTable::earliest_hold_time(int agent, int cell) const {
   const Hold& h = holds_[cell];
   if (h.agent_plus_one > 0 && h.agent_plus_one != agent + 1) return kNever;

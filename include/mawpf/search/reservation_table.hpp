@@ -50,6 +50,10 @@ class ReservationTable {
   // True when `agent` may take the step from -> to at step t without
   // colliding with any other agent's reservation (own reservations ignored).
   bool is_step_free(int agent, int t, const AgentState& from, const AgentState& to) const;
+  // True when `agent` may take the whole path Q_0..Q_T (every step free) and
+  // then hold Q_T's cell from step T on (no later reservation crosses it).
+  // The agent's own path must not be in the table.
+  bool path_fits(int agent, const Path& path) const;
   // Number of collisions of that step with other agents: one per conflicting
   // cell (and one per swap). Zero exactly when is_step_free.
   int count_conflicts(int agent, int t, const AgentState& from, const AgentState& to) const;

@@ -74,13 +74,6 @@ std::vector<Config> Refiner::plan() const {
   return out;
 }
 
-bool Refiner::fits(int agent, const Path& path) const {
-  for (std::size_t t = 0; t + 1 < path.size(); ++t) {
-    if (!table_.is_step_free(agent, static_cast<int>(t), path[t], path[t + 1])) return false;
-  }
-  return table_.earliest_hold_time(agent, path.back().cell) <= static_cast<int>(path.size()) - 1;
-}
-
 // Replaces the paths of `agents` by `paths` when each fits after the ones
 // before it and their cost is lower; else leaves everything as it was.
 bool Refiner::try_paths(const std::vector<int>& agents, const std::vector<Path>& paths) {
@@ -92,7 +85,7 @@ bool Refiner::try_paths(const std::vector<int>& agents, const std::vector<Path>&
     table_.remove_path(a, old_paths.back());
   }
   std::size_t placed = 0;
-  for (; placed < agents.size() && fits(agents[placed], paths[placed]); ++placed) {
+  for (; placed < agents.size() && table_.path_fits(agents[placed], paths[placed]); ++placed) {
     new_cost += path_cost(paths[placed]);
     commit(agents[placed], paths[placed]);
   }

@@ -76,9 +76,6 @@ class Refiner {
   static constexpr int kHugeDelay = 1000;
   static constexpr int kCapGrowthSteps = 3;
   void commit(int agent, Path path);
-  // `path` for `agent` collides with no reserved path (the agent's own out of
-  // the table) and its goal-hold from the path's end is not crossed later.
-  bool fits(int agent, const Path& path) const;
   bool try_paths(const std::vector<int>& agents, const std::vector<Path>& paths);
   bool replan(const std::vector<int>& order, long long old_soc, const Deadline& deadline,
               long long& new_soc);
