@@ -214,7 +214,7 @@ std::size_t DistanceTable::bytes() const {
 int resolve_exact_radius(int requested, const MotionModel& model, int agents, std::size_t auto_work,
                          int auto_radius) {
   if (requested >= 0) return requested;
-  return model.num_states() * static_cast<std::size_t>(agents) > auto_work ? auto_radius : 0;
+  return agent_states(model, agents) > auto_work ? auto_radius : 0;
 }
 
 DistanceTables::DistanceTables(const Instance& instance, int exact_radius)

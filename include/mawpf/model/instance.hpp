@@ -1,5 +1,6 @@
 #pragma once
 // A MAWPF instance: map, model parameters, start and goal states (SPEC 5).
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,16 @@ struct Instance {
   int num_agents() const { return static_cast<int>(starts.size()); }
   const ModelParams& params() const { return model->params(); }
 };
+
+// Agents x states of the state graph: what a full set of exact distance
+// tables holds, and the size that every "large instance" rule compares
+// (TableParams::auto_work, refine_exact_work, LacamParams::portfolio_max_work).
+inline std::size_t agent_states(const MotionModel& model, int agents) {
+  return model.num_states() * static_cast<std::size_t>(agents);
+}
+inline std::size_t agent_states(const Instance& instance) {
+  return agent_states(*instance.model, instance.num_agents());
+}
 
 // Builds an instance; the grid is shared, the model is built for `params`.
 Instance make_instance(std::shared_ptr<const Grid> grid, ModelParams params, Config starts,

@@ -79,9 +79,7 @@ class AnytimeLoop {
 
 void AnytimeLoop::make_refiners(DistanceTables& tables) {
   DistanceTables* refine_tables = &tables;
-  const std::size_t work =
-      instance_.model->num_states() * static_cast<std::size_t>(instance_.num_agents());
-  if (tables.exact_radius() > 0 && work <= options_.params.tables.refine_exact_work) {
+  if (tables.exact_radius() > 0 && agent_states(instance_) <= options_.params.tables.refine_exact_work) {
     exact_tables_.emplace(instance_, 0);
     exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
     refine_tables = &*exact_tables_;

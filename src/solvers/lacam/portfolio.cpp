@@ -11,10 +11,8 @@ namespace mawpf::lacam {
 
 bool second_thread_allowed(const Instance& instance, const SolveOptions& options) {
   const LacamParams& p = options.params.lacam;
-  const std::size_t work =
-      instance.model->num_states() * static_cast<std::size_t>(instance.num_agents());
   return p.anytime && p.anytime_iterations <= 0 && p.anytime_mode != AnytimeMode::kStar &&
-         options.threads >= 2 && work <= p.portfolio_max_work;
+         options.threads >= 2 && agent_states(instance) <= p.portfolio_max_work;
 }
 
 bool portfolio_applies(const Instance& instance, const SolveOptions& options) {
