@@ -43,32 +43,38 @@ void BM_CandidateEnumeration(benchmark::State& state) {
 }
 BENCHMARK(BM_CandidateEnumeration)->Args({6, 1})->Args({6, 0})->Args({4, 1})->Unit(benchmark::kMillisecond);
 
+// One generator call from the configuration after 40 steps (drawn with
+// free_pass_after = 0, so that every variant times the same configuration),
+// by a generator with free_pass_after = state.range(0).
 void BM_GeneratorCall(benchmark::State& state, const std::string& map_name, int agents, int exact_radius) {
   const mawpf::Instance instance = mawpf::generate_instance(map(map_name), agents, mawpf::ModelParams{}, 1);
   mawpf::DistanceTables dist(instance, exact_radius);
-  const mawpf::PibtParams params;
-  mawpf::pibt::Generator generator(instance, dist, params, 1);
+  mawpf::PibtParams params;
+  params.free_pass_after = 0;
+  mawpf::pibt::Generator warmup(instance, dist, params, 1);
   std::vector<float> priorities = mawpf::pibt::initial_priorities(instance, dist);
   mawpf::Config q = instance.starts;
   std::vector<mawpf::Config> out;
   const mawpf::Deadline forever;
   for (int step = 0; step < 40; ++step) {
-    if (!generator.generate(q, mawpf::pibt::priority_order(priorities), {}, out, forever)) break;
+    if (!warmup.generate(q, mawpf::pibt::priority_order(priorities), {}, out, forever)) break;
     q = out[0];
     mawpf::pibt::update_priorities(q, instance.goals, priorities);
   }
+  params.free_pass_after = static_cast<int>(state.range(0));
+  mawpf::pibt::Generator generator(instance, dist, params, 1);
   const std::vector<int> order = mawpf::pibt::priority_order(priorities);
-  const long long calls_before = generator.stats().pibt_calls;
   for (auto _ : state) benchmark::DoNotOptimize(generator.generate(q, order, {}, out, forever));
-  state.counters["pibt_calls"] = benchmark::Counter(
-      static_cast<double>(generator.stats().pibt_calls - calls_before), benchmark::Counter::kAvgIterations);
+  state.counters["pibt_calls"] = benchmark::Counter(static_cast<double>(generator.stats().pibt_calls),
+                                                    benchmark::Counter::kAvgIterations);
 }
 // 200 agents with exact tables; 2,000 on the warehouse with capped ones (R = 16,
 // the auto rule's choice there), in the dense first steps of issue 12's target.
+// Argument: free_pass_after (0: off, the candidates are tried one by one).
 BENCHMARK_CAPTURE(BM_GeneratorCall, random_64_64_20_200, std::string("random-64-64-20"), 200, 0)
-    ->Unit(benchmark::kMicrosecond);
+    ->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_GeneratorCall, warehouse_20_40_2000_r16, std::string("warehouse-20-40-10-2-2"), 2000, 16)
-    ->Unit(benchmark::kMillisecond);
+    ->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 
 void BM_LacamSolve(benchmark::State& state) {
   const mawpf::Instance instance =

@@ -174,13 +174,15 @@ TEST(PibtHorizonReservation, AllowPermitsFollowingButNotSwapping) {
 }
 
 // The L configurations of one generator call are legal and collision-free.
-void check_generator_output(FollowerMode mode, bool prune, int horizon) {
+void check_generator_output(FollowerMode mode, bool prune, int horizon, int agents = 60,
+                            int free_pass_after = PibtParams{}.free_pass_after) {
   auto grid = shared_map("random-32-32-20");
-  Instance instance = generate_instance(grid, 60, model(mode), 7);
+  Instance instance = generate_instance(grid, agents, model(mode), 7);
   DistanceTables dist(instance);
   PibtParams params;
   params.prune = prune;
   params.horizon = horizon;
+  params.free_pass_after = free_pass_after;
   pibt::Generator gen(instance, dist, params, 1);
   const MotionModel& m = *instance.model;
   std::vector<float> priorities = pibt::initial_priorities(instance, dist);
@@ -208,6 +210,15 @@ void check_generator_output(FollowerMode mode, bool prune, int horizon) {
 TEST(PibtGenerator, OutputIsCollisionFreeForbid) { check_generator_output(FollowerMode::kForbid, true, 6); }
 TEST(PibtGenerator, OutputIsCollisionFreeAllow) { check_generator_output(FollowerMode::kAllow, true, 6); }
 TEST(PibtGenerator, OutputIsCollisionFreeWithoutPruning) { check_generator_output(FollowerMode::kForbid, false, 4); }
+// Dense (250 agents on 819 free cells: many calls fail), with the pass over
+// the candidate tree after every rejected candidate, and without it.
+TEST(PibtGenerator, OutputIsCollisionFreeWithTheFreePassAfterEachRejection) {
+  check_generator_output(FollowerMode::kForbid, true, 6, 250, 1);
+  check_generator_output(FollowerMode::kForbid, false, 4, 250, 1);
+}
+TEST(PibtGenerator, OutputIsCollisionFreeWithoutTheFreePass) {
+  check_generator_output(FollowerMode::kForbid, true, 6, 250, 0);
+}
 
 TEST(PibtGenerator, ConstraintFixesFirstState) {
   auto grid = inline_map(".....\n.....");
@@ -255,9 +266,13 @@ TEST(Pibt, OptionsWithoutPruningOrDivisionSortStillSolve) {
 }
 
 TEST(Pibt, SameSeedSamePlan) {
-  Instance instance = generate_instance(shared_map("random-32-32-20"), 30, model(), 5);
-  const Result a = pibt::solve(instance, options(5));
-  const Result b = pibt::solve(instance, options(5));
+  // An instance that rolling-horizon PIBT solves: it is incomplete (24-26 of
+  // the 30 instances of seeds 1-30 here), and which ones it misses changes
+  // with its random stream (seed 5 stopped solving when the generator began
+  // reserving resting agents at their goals without drawing for them).
+  Instance instance = generate_instance(shared_map("random-32-32-20"), 30, model(), 6);
+  const Result a = pibt::solve(instance, options(6));
+  const Result b = pibt::solve(instance, options(6));
   ASSERT_EQ(a.status, SolveStatus::kSolved);
   EXPECT_EQ(a.plan, b.plan);
 }

@@ -57,6 +57,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
            ->capture_default_str()
            ->transform(strict_int(1, 1 << 30)),
        pibt_like);
+  bind(app.add_option("--free-pass-after", f.params.pibt.free_pass_after,
+                      "pibt/lacam: rejected candidates after which a call checks whether any is free (0: never)")
+           ->capture_default_str()
+           ->transform(strict_int(0, 1 << 30)),
+       pibt_like);
   bind(app.add_option("--pibt-variant", f.pibt_variant, "pibt/lacam: multistep (paper) or classic (one step)")
            ->capture_default_str()
            ->check(CLI::IsMember({"multistep", "classic"})),

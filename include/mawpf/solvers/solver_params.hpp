@@ -40,6 +40,12 @@ struct PibtParams {
   // rarely binds: on random-64-64-20 with 200 agents 87% of all calls come
   // from subtrees of at most 1000 calls. Not a CLI flag.
   long long subtree_budget = 1000;
+  // After this many candidates of one call were rejected, one pass over the
+  // call's candidate tree decides whether any candidate is free at all, and
+  // the call fails at once if none is: a third of the calls fail, and they
+  // used to try every candidate (96% of all tries, warehouse-20-40-10-2-2,
+  // 2,000 agents). Successful calls take about 4 tries. 0: never.
+  int free_pass_after = 8;
   // Budget of the cache of candidate paths per start state (HorizonPaths);
   // the oldest entries are dropped beyond it.
   int candidate_cache_mb = 512;

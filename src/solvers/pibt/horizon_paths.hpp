@@ -74,6 +74,10 @@ class CandidateView {
   std::size_t size() const { return set_->size(); }
   std::size_t num_nodes() const { return set_->nodes.size(); }
   AgentState state(std::uint32_t node) const { return placed(set_->nodes[node].state); }
+  // The node before `node` on its paths (CandidateSet::kRoot: a first step);
+  // always a smaller id, so ids in increasing order visit parents first.
+  std::uint32_t parent(std::uint32_t node) const { return set_->nodes[node].parent; }
+  std::uint32_t leaf(std::size_t k) const { return set_->leaf[k]; }
   AgentState first(std::size_t k) const { return placed(set_->first(k)); }
   const std::uint32_t* chain(std::size_t k) const { return set_->chain(k); }
   int moves(std::size_t k) const { return set_->moves[k]; }

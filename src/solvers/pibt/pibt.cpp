@@ -103,7 +103,7 @@ bool Generator::generate(const Config& from, std::span<const int> order,
   // Nested calls left for the whole generation (step_call_budget; -1: no limit).
   long long step_left = params_.step_call_budget > 0 ? params_.step_call_budget : -1;
   for (const int i : order) {
-    if (planned_[i]) continue;
+    if (planned_[i] || stays_at_goal(i)) continue;
     subtree_budget_ = step_left < 0 ? params_.subtree_budget : std::min(params_.subtree_budget, step_left);
     const long long given = subtree_budget_;
     if (!plan(i)) {
@@ -123,6 +123,19 @@ bool Generator::generate(const Config& from, std::span<const int> order,
   paths_.trim();
   if (!ok) ++stats_.failures;
   return ok;
+}
+
+// An unconstrained agent resting at its goal whose stay is free: plan(i)
+// would rank staying first (distance 0, no move; the only such candidate) and
+// take it, so it is reserved without ranking its candidates. Most agents of a
+// run's long tail are such agents. False: plan(i) is needed.
+bool Generator::stays_at_goal(int i) {
+  const AgentState& at = (*from_)[i];
+  if (has_fixed_[i] || at.speed != 0 || at != dist_->agent(i).goal()) return false;
+  const std::span<const AgentState> stay = fallback(i);
+  if (reservation_.collides(at, stay)) return false;
+  std::copy(stay.begin(), stay.end(), chosen(i).begin());
+  return commit(i);
 }
 
 bool Generator::step_is_free(const Config& from, const Config& to) {
@@ -168,15 +181,44 @@ bool Generator::plan(int i) {
 // verdict on common prefixes through the call's node memo.
 bool Generator::path_is_free(int i, const CandidateView& cands, std::size_t k, std::size_t memo) {
   const std::uint32_t* ids = cands.chain(k);
+  // A last node already marked settles it: 1 only after every step was free.
+  const std::uint8_t known = memo_[memo + ids[horizon_ - 1]];
+  if (known != 0) return known == 1;
   AgentState prev = (*from_)[i];
   for (int t = 0; t < horizon_; ++t) {
     const AgentState state = cands.state(ids[t]);
     std::uint8_t& verdict = memo_[memo + ids[t]];
     if (verdict == 0) verdict = reservation_.step_collides(t, prev, state) ? 2 : 1;
-    if (verdict == 2) return false;
+    if (verdict != 1) return false;
     prev = state;
   }
   return true;
+}
+
+// Marks every node of the candidate tree (parents first, a blocked parent's
+// children without a check) and tells whether some candidate that the call
+// could take (constraint included) is free.
+bool Generator::any_free_candidate(int i, const CandidateView& cands, std::size_t memo) {
+  const std::size_t nodes = cands.num_nodes();
+  node_depth_.resize(nodes);
+  for (std::uint32_t n = 0; n < nodes; ++n) {
+    std::uint8_t& verdict = memo_[memo + n];
+    const std::uint32_t parent = cands.parent(n);
+    const bool root = parent == CandidateSet::kRoot;
+    node_depth_[n] = root ? 0 : static_cast<std::uint8_t>(node_depth_[parent] + 1);
+    if (verdict != 0) continue;
+    if (!root && memo_[memo + parent] != 1) {
+      verdict = 3;
+      continue;
+    }
+    const AgentState prev = root ? (*from_)[i] : cands.state(parent);
+    verdict = reservation_.step_collides(node_depth_[n], prev, cands.state(n)) ? 2 : 1;
+  }
+  for (std::size_t k = 0; k < cands.size(); ++k) {
+    if (memo_[memo + cands.leaf(k)] != 1) continue;
+    if (!has_fixed_[i] || cands.first(k) == fixed_[i]) return true;
+  }
+  return false;
 }
 
 bool Generator::try_candidate(int i, const CandidateView& cands, std::uint64_t key, std::size_t memo) {
@@ -227,6 +269,7 @@ bool Generator::plan_division_sort(int i, const CandidateView& cands, std::size_
   Ranking& r = rankings_[i];
   const auto group_of = [](std::uint64_t key) { return key >> (kTieBits + kIndexBits); };
   const std::uint64_t salt = rng_();
+  int rejected = 0;
   for (std::size_t pos = 0; pos < r.keys.size();) {
     if (r.sorted <= pos) extend_ranking(r);
     // Complete the group (equal distance and moves) of keys[pos], then try it in a fresh random order.
@@ -240,6 +283,7 @@ bool Generator::plan_division_sort(int i, const CandidateView& cands, std::size_
       if (q + 1 < end) std::swap(r.keys[q], r.keys[q + below(mix64(salt + q), end - q)]);
       if (try_candidate(i, cands, r.keys[q], memo)) return true;
       if (aborted_) return false;
+      if (++rejected == params_.free_pass_after && !any_free_candidate(i, cands, memo)) return false;
     }
     pos = end;
   }

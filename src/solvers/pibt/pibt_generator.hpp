@@ -87,10 +87,12 @@ class Generator {
   void build_touch_index();
   void teardown(std::span<const Constraint> constraints);
   bool plan(int i);
+  bool stays_at_goal(int i);
   bool plan_full_sort(int i, const CandidateView& cands, std::size_t memo);
   bool plan_division_sort(int i, const CandidateView& cands, std::size_t memo);
   bool try_candidate(int i, const CandidateView& cands, std::uint64_t key, std::size_t memo);
   bool path_is_free(int i, const CandidateView& cands, std::size_t k, std::size_t memo);
+  bool any_free_candidate(int i, const CandidateView& cands, std::size_t memo);
   bool commit(int i);
   bool inherit(int i);
   // Appends the sort key of every candidate that can reach the goal: one
@@ -134,9 +136,12 @@ class Generator {
   std::vector<Ranking> rankings_;    // division sort: per agent
   std::vector<std::uint16_t> last_distance_;  // rank_candidates: per distinct last state
   // Per active call, the collision status of each candidate-tree node (0
-  // unknown, 1 free, 2 collides): the reservations are the same for every
-  // candidate of one call, since a failed candidate undoes its subtree.
+  // unknown, 1 free, 2 its step collides, 3 an earlier step does): the
+  // reservations are the same for every candidate of one call, since a
+  // failed candidate undoes its subtree. A node marked 1 has a free path
+  // from the start (it is only checked after its parent was found free).
   std::vector<std::uint8_t> memo_;
+  std::vector<std::uint8_t> node_depth_;  // any_free_candidate: per node
   // Cell -> unplanned agents whose default path touches it (CSR over pairs):
   // first index into touch_pairs_ + 1, 0 = none (zero pages until used).
   ZeroedArray<std::int32_t> touch_head_;
