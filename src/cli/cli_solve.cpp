@@ -68,6 +68,12 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
        pibt_like);
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
        {"lacam"});
+  bind(app.add_option("--restart-patience", f.params.lacam.initial_patience,
+                      "lacam: PIBT calls without a configuration nearer the goals before the search restarts "
+                      "from the start (doubles each time)")
+           ->capture_default_str()
+           ->transform(strict_int(1, 1 << 30)),
+       {"lacam"});
   bind(app.add_flag("--anytime", f.params.lacam.anytime,
                     "lacam: after the first solution, improve sum-of-costs until the time limit"),
        {"lacam"});

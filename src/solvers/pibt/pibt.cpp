@@ -195,28 +195,32 @@ bool Generator::path_is_free(int i, const CandidateView& cands, std::size_t k, s
   return true;
 }
 
-// Marks every node of the candidate tree (parents first, a blocked parent's
-// children without a check) and tells whether some candidate that the call
-// could take (constraint included) is free.
+// Marks the nodes of the candidate tree (parents first, a blocked parent's
+// children without a check) until a free last node shows that some candidate
+// the call could take is free. The nodes of one first state are contiguous
+// and start with their root: with a constraint only its first state's are
+// visited.
 bool Generator::any_free_candidate(int i, const CandidateView& cands, std::size_t memo) {
   const std::size_t nodes = cands.num_nodes();
   node_depth_.resize(nodes);
+  bool skip = false;  // the current first state is not the constraint's
   for (std::uint32_t n = 0; n < nodes; ++n) {
-    std::uint8_t& verdict = memo_[memo + n];
     const std::uint32_t parent = cands.parent(n);
     const bool root = parent == CandidateSet::kRoot;
-    node_depth_[n] = root ? 0 : static_cast<std::uint8_t>(node_depth_[parent] + 1);
-    if (verdict != 0) continue;
-    if (!root && memo_[memo + parent] != 1) {
-      verdict = 3;
-      continue;
+    if (root) skip = has_fixed_[i] && cands.state(n) != fixed_[i];
+    if (skip) continue;
+    const int depth = root ? 0 : node_depth_[parent] + 1;
+    node_depth_[n] = static_cast<std::uint8_t>(depth);
+    std::uint8_t& verdict = memo_[memo + n];
+    if (verdict == 0) {
+      if (!root && memo_[memo + parent] != 1) {
+        verdict = 3;
+        continue;
+      }
+      const AgentState prev = root ? (*from_)[i] : cands.state(parent);
+      verdict = reservation_.step_collides(depth, prev, cands.state(n)) ? 2 : 1;
     }
-    const AgentState prev = root ? (*from_)[i] : cands.state(parent);
-    verdict = reservation_.step_collides(node_depth_[n], prev, cands.state(n)) ? 2 : 1;
-  }
-  for (std::size_t k = 0; k < cands.size(); ++k) {
-    if (memo_[memo + cands.leaf(k)] != 1) continue;
-    if (!has_fixed_[i] || cands.first(k) == fixed_[i]) return true;
+    if (verdict == 1 && depth == horizon_ - 1) return true;
   }
   return false;
 }
