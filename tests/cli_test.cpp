@@ -48,6 +48,16 @@ TEST_F(CliTest, SolveWritesAResultThatValidates) {
   EXPECT_EQ(r.keys.at("status"), "solved");
 }
 
+TEST_F(CliTest, LacamGeneratorFlagsSolveAndValidate) {
+  for (const char* pass : {"0", "1", "8"}) {
+    const CliRun solve = mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "lacam", "--free-pass-after",
+                                    pass, "--restart-patience", "1000", "-o", result});
+    ASSERT_EQ(solve.code, 0) << solve.err;
+    const CliRun check = mawpf_cli({"validate", "-m", map, result, "-i", scen});
+    EXPECT_EQ(check.code, 0) << check.out << check.err;
+  }
+}
+
 TEST_F(CliTest, ThreadsFlagAndSolverProgressOnTheErrorStream) {
   for (const std::string threads : {"1", "3"}) {
     const CliRun solve = mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "lns2", "--threads",
@@ -117,6 +127,14 @@ TEST_F(CliTest, BadInputGetsExitCodeTwoAndOneLine) {
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "magic"}), {"unknown solver"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pp", "--horizon", "5"}),
                    {"--horizon does not apply"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pp", "--free-pass-after", "2"}),
+                   {"--free-pass-after does not apply"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pibt", "--restart-patience", "9"}),
+                   {"--restart-patience does not apply"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--restart-patience", "0"}),
+                   {"--restart-patience"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--free-pass-after", "-1"}),
+                   {"--free-pass-after"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pp", "--vmax", "0"}),
                    {"--vmax"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--follower", "sometimes"}), {"follower"});
