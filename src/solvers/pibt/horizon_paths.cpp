@@ -7,7 +7,7 @@ namespace mawpf {
 
 std::size_t CandidateSet::bytes() const {
   return sizeof(CandidateSet) + nodes.capacity() * sizeof(Node) +
-         (leaf.capacity() + chains.capacity()) * sizeof(std::uint32_t) + moves.capacity() +
+         leaf.capacity() * sizeof(std::uint32_t) + moves.capacity() +
          first_of.capacity() + firsts.capacity() * sizeof(AgentState) +
          last_of.capacity() * sizeof(std::uint32_t) + lasts.capacity() * sizeof(AgentState);
 }
@@ -140,7 +140,6 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   scratch.horizon = horizon_;
   scratch.nodes.clear();
   scratch.leaf.clear();
-  scratch.chains.clear();
   scratch.moves.clear();
   scratch.first_of.clear();
   scratch.firsts.clear();
@@ -166,7 +165,6 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   set->horizon = horizon_;
   set->nodes.assign(scratch.nodes.begin(), scratch.nodes.end());
   set->leaf.assign(scratch.leaf.begin(), scratch.leaf.end());
-  set->chains.assign(scratch.chains.begin(), scratch.chains.end());
   set->moves.assign(scratch.moves.begin(), scratch.moves.end());
   set->first_of.assign(scratch.first_of.begin(), scratch.first_of.end());
   set->firsts.assign(scratch.firsts.begin(), scratch.firsts.end());
@@ -206,9 +204,6 @@ std::uint32_t HorizonPaths::add_node(CandidateSet& set, std::uint32_t state, std
 
 void HorizonPaths::add_leaf(CandidateSet& set, std::uint32_t node, int moves) {
   set.leaf.push_back(node);
-  const std::size_t begin = set.chains.size();
-  set.chains.resize(begin + horizon_);
-  for (std::uint32_t at = node, t = horizon_; t-- > 0; at = set.nodes[at].parent) set.chains[begin + t] = at;
   set.moves.push_back(static_cast<std::uint8_t>(moves));
   set.first_of.push_back(static_cast<std::uint8_t>(set.firsts.size() - 1));
 }

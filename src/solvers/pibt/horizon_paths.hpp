@@ -37,9 +37,12 @@ namespace mawpf {
 
 // The candidates of one start state as a tree of path nodes: each node holds
 // a state and its parent node (kRoot for the first step); candidate k is the
-// path from the first step to node leaf[k] (the L states after the start),
-// whose node ids are also stored flat in chains[k*L .. k*L+L) so that a
-// check needs no pointer chasing.
+// path from the first step to node leaf[k] (the L states after the start).
+// The node ids of a candidate are read by walking the parents from its leaf
+// (within one small array): a flat copy of them per candidate was 40% of a
+// set's bytes, and fresh memory is what the candidate cache costs most on a
+// random map (the kernel zeroing its pages: 30% of LaCAM's time at 200 agents
+// on random-64-64-20, where every start state has a set of its own).
 // Cells of the states are relative to the start cell (see CandidateView).
 struct CandidateSet {
   static constexpr std::uint32_t kRoot = 0xFFFFFFFFu;
@@ -50,7 +53,6 @@ struct CandidateSet {
   int horizon = 0;
   std::vector<Node> nodes;
   std::vector<std::uint32_t> leaf;        // node of the last state
-  std::vector<std::uint32_t> chains;      // node ids of each candidate, first step first
   std::vector<std::uint8_t> moves;        // number of state-changing steps
   std::vector<std::uint8_t> first_of;     // index into `firsts`
   std::vector<AgentState> firsts;         // the distinct first states
@@ -61,8 +63,11 @@ struct CandidateSet {
 
   std::size_t size() const { return moves.size(); }
   const AgentState& first(std::size_t k) const { return firsts[first_of[k]]; }
-  // The L node ids of candidate k, first step first.
-  const std::uint32_t* chain(std::size_t k) const { return chains.data() + k * horizon; }
+  // Writes the L node ids of candidate k to out[0..L), first step first.
+  void chain(std::size_t k, std::uint32_t* out) const {
+    std::uint32_t at = leaf[k];
+    for (int t = horizon; t-- > 0; at = nodes[at].parent) out[t] = at;
+  }
   std::size_t bytes() const;
 };
 
@@ -79,7 +84,7 @@ class CandidateView {
   std::uint32_t parent(std::uint32_t node) const { return set_->nodes[node].parent; }
   std::uint32_t leaf(std::size_t k) const { return set_->leaf[k]; }
   AgentState first(std::size_t k) const { return placed(set_->first(k)); }
-  const std::uint32_t* chain(std::size_t k) const { return set_->chain(k); }
+  void chain(std::size_t k, std::uint32_t* out) const { set_->chain(k, out); }
   int moves(std::size_t k) const { return set_->moves[k]; }
   // MotionModel::index of candidate k's last state.
   std::uint32_t last_index(std::size_t k) const { return model_->index(state(set_->leaf[k])); }
@@ -89,8 +94,8 @@ class CandidateView {
   std::uint32_t last_of(std::size_t k) const { return set_->last_of[k]; }
   // Writes candidate k's L states to `out` (size L).
   void path(std::size_t k, std::span<AgentState> out) const {
-    const std::uint32_t* ids = chain(k);
-    for (std::size_t t = 0; t < out.size(); ++t) out[t] = state(ids[t]);
+    std::uint32_t at = set_->leaf[k];
+    for (std::size_t t = out.size(); t-- > 0; at = set_->nodes[at].parent) out[t] = state(at);
   }
 
  private:

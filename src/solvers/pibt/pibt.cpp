@@ -37,6 +37,7 @@ Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtP
       reservation_(*instance.model, horizon_),
       planned_(n_, 0),
       chosen_(static_cast<std::size_t>(n_) * horizon_),
+      chain_ids_(static_cast<std::size_t>(horizon_)),
       default_(static_cast<std::size_t>(n_) * horizon_),
       fixed_(n_),
       has_fixed_(n_, 0),
@@ -180,10 +181,11 @@ bool Generator::plan(int i) {
 // Checks candidate k step by step against the reservations, sharing the
 // verdict on common prefixes through the call's node memo.
 bool Generator::path_is_free(int i, const CandidateView& cands, std::size_t k, std::size_t memo) {
-  const std::uint32_t* ids = cands.chain(k);
   // A last node already marked settles it: 1 only after every step was free.
-  const std::uint8_t known = memo_[memo + ids[horizon_ - 1]];
+  const std::uint8_t known = memo_[memo + cands.leaf(k)];
   if (known != 0) return known == 1;
+  std::uint32_t* ids = chain_ids_.data();
+  cands.chain(k, ids);
   AgentState prev = (*from_)[i];
   for (int t = 0; t < horizon_; ++t) {
     const AgentState state = cands.state(ids[t]);

@@ -129,6 +129,7 @@ class Generator {
   std::vector<std::uint8_t> planned_;
   std::vector<std::int32_t> planned_stack_;
   std::vector<AgentState> chosen_;   // [i*L + t]
+  std::vector<std::uint32_t> chain_ids_;  // path_is_free: the L node ids of a candidate
   std::vector<AgentState> default_;  // [i*L + t]
   std::vector<AgentState> fixed_;
   std::vector<std::uint8_t> has_fixed_;
