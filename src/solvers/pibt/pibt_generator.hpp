@@ -23,6 +23,11 @@
 //    subtree reserved is undone and i tries its next candidate. Each
 //    top-level call may spend at most 1000 nested calls (then inheritance
 //    in that subtree fails), which bounds the worst case of the undo search.
+//  - A call that has rejected PibtParams::free_pass_after candidates checks
+//    in one pass over its candidate tree whether any candidate is free at
+//    all, and fails at once when none is (same outcome, far fewer tries).
+//  - An unconstrained agent at rest on its goal whose stay is free is
+//    reserved staying without a call: the call would choose exactly that.
 //  - Collisions are checked against planned agents only, and every reserved
 //    path was checked against all reservations before it, so the output is
 //    collision-free among all agents. The default path is itself a candidate,
