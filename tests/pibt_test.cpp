@@ -175,7 +175,7 @@ TEST(PibtHorizonReservation, AllowPermitsFollowingButNotSwapping) {
 
 // The L configurations of one generator call are legal and collision-free.
 void check_generator_output(FollowerMode mode, bool prune, int horizon, int agents = 60,
-                            int free_pass_after = PibtParams{}.free_pass_after) {
+                            int free_pass_after = PibtParams{}.free_pass_after, bool division_sort = true) {
   auto grid = shared_map("random-32-32-20");
   Instance instance = generate_instance(grid, agents, model(mode), 7);
   DistanceTables dist(instance);
@@ -183,6 +183,7 @@ void check_generator_output(FollowerMode mode, bool prune, int horizon, int agen
   params.prune = prune;
   params.horizon = horizon;
   params.free_pass_after = free_pass_after;
+  params.division_sort = division_sort;
   pibt::Generator gen(instance, dist, params, 1);
   const MotionModel& m = *instance.model;
   std::vector<float> priorities = pibt::initial_priorities(instance, dist);
@@ -215,6 +216,7 @@ TEST(PibtGenerator, OutputIsCollisionFreeWithoutPruning) { check_generator_outpu
 TEST(PibtGenerator, OutputIsCollisionFreeWithTheFreePassAfterEachRejection) {
   check_generator_output(FollowerMode::kForbid, true, 6, 250, 1);
   check_generator_output(FollowerMode::kForbid, false, 4, 250, 1);
+  check_generator_output(FollowerMode::kForbid, true, 4, 250, 1, /*division_sort=*/false);
 }
 TEST(PibtGenerator, OutputIsCollisionFreeWithoutTheFreePass) {
   check_generator_output(FollowerMode::kForbid, true, 6, 250, 0);

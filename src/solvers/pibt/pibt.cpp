@@ -212,7 +212,7 @@ bool Generator::any_free_candidate(int i, const CandidateView& cands, std::size_
     if (root) skip = has_fixed_[i] && cands.state(n) != fixed_[i];
     if (skip) continue;
     const int depth = root ? 0 : node_depth_[parent] + 1;
-    node_depth_[n] = static_cast<std::uint8_t>(depth);
+    node_depth_[n] = depth;
     std::uint8_t& verdict = memo_[memo + n];
     if (verdict == 0) {
       if (!root && memo_[memo + parent] != 1) {
@@ -244,7 +244,11 @@ bool Generator::plan_full_sort(int i, const CandidateView& cands, std::size_t me
   const std::size_t end = keys_.size();
   std::sort(keys_.begin() + static_cast<std::ptrdiff_t>(begin), keys_.end());
   bool ok = false;
-  for (std::size_t q = begin; q < end && !ok && !aborted_; ++q) ok = try_candidate(i, cands, keys_[q], memo);
+  int rejected = 0;
+  for (std::size_t q = begin; q < end && !ok && !aborted_; ++q) {
+    ok = try_candidate(i, cands, keys_[q], memo);
+    if (!ok && ++rejected == params_.free_pass_after && !any_free_candidate(i, cands, memo)) break;
+  }
   keys_.resize(begin);
   return ok;
 }

@@ -147,7 +147,7 @@ class Generator {
   // failed candidate undoes its subtree. A node marked 1 has a free path
   // from the start (it is only checked after its parent was found free).
   std::vector<std::uint8_t> memo_;
-  std::vector<std::uint8_t> node_depth_;  // any_free_candidate: per node
+  std::vector<int> node_depth_;  // any_free_candidate: per node
   // Cell -> unplanned agents whose default path touches it (CSR over pairs):
   // first index into touch_pairs_ + 1, 0 = none (zero pages until used).
   ZeroedArray<std::int32_t> touch_head_;
