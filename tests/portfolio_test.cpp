@@ -88,7 +88,9 @@ TEST(Portfolio, LacamClaimStopsLns) {
     return out;
   });
   EXPECT_LT(options.deadline.elapsed_ms(), 30000);
-  if (r.status == SolveStatus::kSolved) EXPECT_EQ(text_stat(r, "first_solver"), "lacam");
+  if (r.status == SolveStatus::kSolved) {
+    EXPECT_EQ(text_stat(r, "first_solver"), "lacam");
+  }
 }
 
 // End to end: lacam --anytime with two threads runs the race, and whichever
