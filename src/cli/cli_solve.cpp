@@ -25,8 +25,12 @@ namespace {
 void add_solver_flags(CLI::App& app, SolveFlags& f) {
   const std::set<std::string> pibt_like = {"pibt", "lacam"};
   auto bind = [&](CLI::Option* opt, std::set<std::string> solvers) { f.solver_flags.push_back({opt, solvers}); };
-  // The tunables of lacam --anytime: shown with their defaults, lacam only.
-  auto anytime_option = [&](CLI::Option* opt) { bind(opt->capture_default_str(), {"lacam"}); };
+  // A tunable shown with its default, for `solvers` only.
+  auto tunable = [&](CLI::Option* opt, std::set<std::string> solvers) {
+    bind(opt->capture_default_str(), std::move(solvers));
+  };
+  // The tunables of lacam --anytime.
+  auto anytime_option = [&](CLI::Option* opt) { tunable(opt, {"lacam"}); };
   app.add_option("--exact-radius", f.params.tables.exact_radius,
                  "distance tables exact up to this many steps from the goal, estimated beyond (0: exact; "
                  "-1: " + std::to_string(f.params.tables.auto_radius) + " when agents x states > 2^" +
@@ -36,44 +40,37 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   bind(app.add_flag("--pp-restarts", f.params.pp.restarts,
                     "pp: on failure retry with a random priority order until the time limit"),
        {"pp"});
-  bind(app.add_option("--horizon", f.params.pibt.horizon, "pibt/lacam: horizon L of PIBT for MAWPF")
-           ->capture_default_str()
-           ->transform(strict_int(1, 32)),
-       pibt_like);
-  bind(app.add_option("--candidate-cache-mb", f.params.pibt.candidate_cache_mb,
-                      "pibt/lacam: budget of the cache of candidate paths per start state (MB)")
-           ->capture_default_str()
-           ->transform(strict_int(1, 1 << 20)),
-       pibt_like);
+  tunable(app.add_option("--horizon", f.params.pibt.horizon, "pibt/lacam: horizon L of PIBT for MAWPF")
+              ->transform(strict_int(1, 32)),
+          pibt_like);
+  tunable(app.add_option("--candidate-cache-mb", f.params.pibt.candidate_cache_mb,
+                         "pibt/lacam: budget of the cache of candidate paths per start state (MB)")
+              ->transform(strict_int(1, 1 << 20)),
+          pibt_like);
   bind(app.add_flag("--no-prune", f.no_prune, "pibt/lacam: keep all candidate paths"), pibt_like);
   bind(app.add_flag("--no-division-sort", f.no_division_sort, "pibt/lacam: sort all candidates at once"),
        pibt_like);
-  bind(app.add_option("--sort-k", f.params.pibt.sort_k, "pibt/lacam: K of division sort")
-           ->capture_default_str()
-           ->transform(strict_int(1, 1 << 20)),
-       pibt_like);
-  bind(app.add_option("--subtree-budget", f.params.pibt.subtree_budget,
-                      "pibt/lacam: nested PIBT calls allowed below one top-level call (priority inheritance)")
-           ->capture_default_str()
-           ->transform(strict_int(1, 1 << 30)),
-       pibt_like);
-  bind(app.add_option("--free-pass-after", f.params.pibt.free_pass_after,
-                      "pibt/lacam: rejected candidates after which a call checks whether any is free (0: never)")
-           ->capture_default_str()
-           ->transform(strict_int(0, 1 << 30)),
-       pibt_like);
-  bind(app.add_option("--pibt-variant", f.pibt_variant, "pibt/lacam: multistep (paper) or classic (one step)")
-           ->capture_default_str()
-           ->check(CLI::IsMember({"multistep", "classic"})),
-       pibt_like);
+  tunable(app.add_option("--sort-k", f.params.pibt.sort_k, "pibt/lacam: K of division sort")
+              ->transform(strict_int(1, 1 << 20)),
+          pibt_like);
+  tunable(app.add_option("--subtree-budget", f.params.pibt.subtree_budget,
+                         "pibt/lacam: nested PIBT calls allowed below one top-level call (priority inheritance)")
+              ->transform(strict_int(1, 1 << 30)),
+          pibt_like);
+  tunable(app.add_option("--free-pass-after", f.params.pibt.free_pass_after,
+                         "pibt/lacam: rejected candidates after which a call checks whether any is free (0: never)")
+              ->transform(strict_int(0, 1 << 30)),
+          pibt_like);
+  tunable(app.add_option("--pibt-variant", f.pibt_variant, "pibt/lacam: multistep (paper) or classic (one step)")
+              ->check(CLI::IsMember({"multistep", "classic"})),
+          pibt_like);
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
        {"lacam"});
-  bind(app.add_option("--restart-patience", f.params.lacam.initial_patience,
-                      "lacam: PIBT calls without a configuration nearer the goals before the search restarts "
-                      "from the start (doubles each time)")
-           ->capture_default_str()
-           ->transform(strict_int(1, 1 << 30)),
-       {"lacam"});
+  tunable(app.add_option("--restart-patience", f.params.lacam.initial_patience,
+                         "lacam: PIBT calls without a configuration nearer the goals before the search restarts "
+                         "from the start (doubles each time)")
+              ->transform(strict_int(1, 1 << 30)),
+          {"lacam"});
   bind(app.add_flag("--anytime", f.params.lacam.anytime,
                     "lacam: after the first solution, improve sum-of-costs until the time limit"),
        {"lacam"});
@@ -123,15 +120,13 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   anytime_option(app.add_option("--refine-max-expansions", f.params.lacam.refine_max_expansions,
                                 "lacam --anytime: expansions of one replanning search (0: no cap)")
                      ->transform(strict_int(0, 1LL << 40)));
-  bind(app.add_option("--neighborhood", f.neighborhood,
-                      "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
-           ->capture_default_str()
-           ->check(CLI::IsMember({"adaptive", "collision", "randomwalk", "random"})),
-       {"lns2"});
-  bind(app.add_option("--neighbor-size", f.params.lns2.neighbor_size, "lns2: agents replanned per iteration")
-           ->capture_default_str()
-           ->transform(strict_int(1, 1 << 20)),
-       {"lns2"});
+  tunable(app.add_option("--neighborhood", f.neighborhood,
+                         "lns2: destroy heuristic of the repair phase (adaptive = LNS2 weights)")
+              ->check(CLI::IsMember({"adaptive", "collision", "randomwalk", "random"})),
+          {"lns2"});
+  tunable(app.add_option("--neighbor-size", f.params.lns2.neighbor_size, "lns2: agents replanned per iteration")
+              ->transform(strict_int(1, 1 << 20)),
+          {"lns2"});
   bind(app.add_flag("--refine", f.params.lns2.refine,
                     "lns2: after the first solution, improve sum-of-costs until the time limit"),
        {"lns2"});
