@@ -58,6 +58,18 @@ TEST_F(CliTest, LacamGeneratorFlagsSolveAndValidate) {
   }
 }
 
+TEST_F(CliTest, LacamEndgameFlagsSolveAndValidate) {
+  for (const char* on : {"0", "1"}) {
+    const CliRun solve = mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "lacam", "--endgame", on,
+                                    "--endgame-patience", "1", "--endgame-max-agents", "2", "--endgame-radius", "3",
+                                    "--endgame-region-agents", "10", "--endgame-iterations", "5",
+                                    "--endgame-wide-budget", "1000", "-o", result});
+    ASSERT_EQ(solve.code, 0) << solve.err;
+    const CliRun check = mawpf_cli({"validate", "-m", map, result, "-i", scen});
+    EXPECT_EQ(check.code, 0) << check.out << check.err;
+  }
+}
+
 TEST_F(CliTest, ThreadsFlagAndSolverProgressOnTheErrorStream) {
   for (const std::string threads : {"1", "3"}) {
     const CliRun solve = mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "lns2", "--threads",
@@ -135,6 +147,13 @@ TEST_F(CliTest, BadInputGetsExitCodeTwoAndOneLine) {
                    {"--restart-patience"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--free-pass-after", "-1"}),
                    {"--free-pass-after"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pp", "--endgame", "1"}),
+                   {"--endgame does not apply"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--endgame-iterations", "0"}),
+                   {"--endgame-iterations"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--endgame-radius", "0"}),
+                   {"--endgame-radius"});
+  expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--endgame", "maybe"}), {"--endgame"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pp", "--vmax", "0"}),
                    {"--vmax"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--follower", "sometimes"}), {"follower"});

@@ -71,6 +71,35 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                          "from the start (doubles each time)")
               ->transform(strict_int(1, 1 << 30)),
           {"lacam"});
+  tunable(app.add_option("--endgame", f.params.lacam.endgame,
+                         "lacam: solve the region around the last agents away from their goals with LNS2 when "
+                         "the search stagnates (1) or not (0)"),
+          {"lacam"});
+  tunable(app.add_option("--endgame-max-agents", f.params.lacam.endgame_max_agents,
+                         "lacam: agents away from their goals at most for an endgame attempt")
+              ->transform(strict_int(1, 1 << 20)),
+          {"lacam"});
+  tunable(app.add_option("--endgame-patience", f.params.lacam.endgame_patience,
+                         "lacam: PIBT calls without a configuration nearer the goals before an endgame attempt "
+                         "(doubles after each failed one)")
+              ->transform(strict_int(1, 1 << 30)),
+          {"lacam"});
+  tunable(app.add_option("--endgame-radius", f.params.lacam.endgame_radius,
+                         "lacam: cells around the routes in the endgame's region (x2, x4 on later attempts)")
+              ->transform(strict_int(1, 1 << 16)),
+          {"lacam"});
+  tunable(app.add_option("--endgame-region-agents", f.params.lacam.endgame_max_neighbourhood,
+                         "lacam: agents in the endgame's region at most")
+              ->transform(strict_int(1, 1 << 20)),
+          {"lacam"});
+  tunable(app.add_option("--endgame-iterations", f.params.lacam.endgame_iterations,
+                         "lacam: LNS2 iterations of one endgame attempt")
+              ->transform(strict_int(1, 1 << 30)),
+          {"lacam"});
+  tunable(app.add_option("--endgame-wide-budget", f.params.lacam.endgame_wide_budget,
+                         "lacam: expansions of an endgame search before it takes an arrival bound (LNS2's wide budget)")
+              ->transform(strict_int(0, 1 << 30)),
+          {"lacam"});
   bind(app.add_flag("--anytime", f.params.lacam.anytime,
                     "lacam: after the first solution, improve sum-of-costs until the time limit"),
        {"lacam"});

@@ -126,6 +126,22 @@ struct LacamParams {
   // the two refiners takes the better one's plan.
   bool parallel_refine = true;
   double refine_epoch_ms = 200;
+  // Endgame (src/solvers/lacam/endgame.hpp): every endgame_patience PIBT
+  // calls (doubling after each attempt that adds nothing), when the node of
+  // least h has at most endgame_max_agents agents away from their goals, each
+  // connected part of the region within endgame_radius * 2^(attempt mod 3)
+  // cells of their routes with at most endgame_max_neighbourhood agents is
+  // solved as an instance of its own by LNS2 (endgame_iterations at most).
+  bool endgame = true;
+  int endgame_max_agents = 16;
+  long long endgame_patience = 20000;
+  int endgame_radius = 2;
+  int endgame_max_neighbourhood = 96;
+  // 40 iterations and 20,000 expansions: with LNS2's own 200 and 200,000 one
+  // attempt on 17 agents of warehouse-10-20-10-2-1 took 2.7 s and failed.
+  int endgame_iterations = 40;
+  // Lns2Params::initial_wide_budget and repair_wide_budget of the endgame's LNS2.
+  std::int64_t endgame_wide_budget = 20000;
 };
 
 struct Lns2Params {

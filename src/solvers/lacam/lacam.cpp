@@ -31,6 +31,10 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       star_on_(options.params.lacam.anytime &&
                options.params.lacam.anytime_mode != AnytimeMode::kRefine) {
   patience_ = options.params.lacam.initial_patience;
+  endgame_next_ = options.params.lacam.endgame_patience;
+  if (options.params.lacam.endgame) {
+    endgame_ = std::make_unique<Endgame>(instance, options);
+  }
 }
 
 std::size_t Search::hash_config(std::int32_t id) const {
@@ -93,6 +97,7 @@ void Search::watch_progress(std::int32_t created) {
     for (int i = 0; i < n_; ++i) h += dist_.agent(i).get_index(p[i]);
     if (h < best_h_) {
       best_h_ = h;
+      best_id_ = created;
       since_best_ = 0;
     }
   }
@@ -102,6 +107,31 @@ void Search::watch_progress(std::int32_t created) {
   since_best_ = 0;
   patience_ *= 2;
   best_h_ = std::numeric_limits<long long>::max();
+  best_id_ = -1;
+}
+
+// The endgame (endgame.hpp) from the best node, once every endgame_patience
+// PIBT calls (doubling with each attempt that added nothing) while that node
+// has at most endgame_max_agents agents away from their goals. True when it
+// added a node, which is then the top of the stack.
+bool Search::try_endgame() {
+  const long long calls = generator_.stats().pibt_calls;
+  if (!endgame_ || best_id_ < 0 || calls < endgame_next_) return false;
+  const LacamParams& params = options_->params.lacam;
+  endgame_next_ = calls + (params.endgame_patience << std::min(endgame_failures_, 20));
+  const std::uint32_t* p = packed(best_id_);
+  int away = 0;
+  for (int i = 0; i < n_; ++i) away += p[i] != model_->index(instance_->goals[i]) ? 1 : 0;
+  if (away > params.endgame_max_agents) return false;
+  Config q;
+  unpack(p, q);
+  std::vector<Config> steps = endgame_->plan(q, endgame_attempt_++, options_->deadline);
+  if (steps.size() >= 2) {
+    steps.erase(steps.begin());  // Q_0 is the node's own configuration
+    if (add_node(steps, best_id_) >= 0) return true;
+  }
+  ++endgame_failures_;
+  return false;
 }
 
 ProgressSnapshot Search::snapshot() const {
@@ -214,6 +244,14 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("pibt_calls", g.pibt_calls);
   result.stats.set("restarts", restarts_);
   result.stats.set("candidate_enumerations", generator_.candidate_enumerations());
+  if (endgame_) {
+    const EndgameStats& e = endgame_->stats();
+    result.stats.set("endgame_attempts", e.attempts);
+    result.stats.set("endgame_sub_agents", e.sub_agents);
+    result.stats.set("endgame_iterations", e.iterations);
+    result.stats.set("endgame_agents", static_cast<long long>(e.solved_agents));
+    result.stats.set("endgame_ms", e.ms);
+  }
   return result;
 }
 
@@ -229,6 +267,7 @@ Result Search::run() {
     const std::int32_t id = open_.back();
     if (is_goal(id)) return solved(id);
     step(id);
+    try_endgame();
     if (progress_.due()) progress_.print(snapshot());
   }
   return finish(SolveStatus::kUnsolvable, {});

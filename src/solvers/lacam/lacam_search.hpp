@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <memory>
 #include <random>
 #include <unordered_set>
 #include <vector>
 
 #include "mawpf/search/distance_table.hpp"
 #include "mawpf/solvers/solver.hpp"
+#include "solvers/lacam/endgame.hpp"
 #include "solvers/lacam/progress.hpp"
 #include "solvers/lacam/lacam_star.hpp"
 #include "solvers/lacam/portfolio.hpp"
@@ -73,6 +75,7 @@ class Search {
   Result adopt(std::vector<Config> plan, double first_ms);
   std::vector<Config> star_search(long long budget, long long best_soc);
   void watch_progress(std::int32_t created);
+  bool try_endgame();
   ProgressSnapshot snapshot() const;
   bool is_goal(std::int32_t id) const;
   void load_top(std::int32_t id);
@@ -117,6 +120,13 @@ class Search {
   long long calls_seen_ = 0;
   long long best_h_ = std::numeric_limits<long long>::max();
   long long restarts_ = 0;
+  std::int32_t best_id_ = -1;  // the node of best_h_
+  // Endgame: the next check once the PIBT calls reach endgame_next_; the
+  // attempts so far, and those that added no node.
+  std::unique_ptr<Endgame> endgame_;
+  long long endgame_next_ = 0;
+  int endgame_attempt_ = 0;
+  int endgame_failures_ = 0;
   Progress progress_;  // the -v 1 line, about once a second
 
   // --anytime with LaCAM*: g-values and known edges from the start (the
