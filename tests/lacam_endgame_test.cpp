@@ -1,10 +1,9 @@
-#include "solvers/lacam/endgame.hpp"
-
 #include <gtest/gtest.h>
 
 #include "mawpf/io/scenario.hpp"
 #include "mawpf/solvers/lacam.hpp"
 #include "mawpf/validate/validator.hpp"
+#include "solvers/lacam/endgame.hpp"
 #include "test_util.hpp"
 
 namespace mawpf {

@@ -70,7 +70,10 @@ void Endgame::mark_region(const Config& q, int margin) {
       if (region_[cell]) continue;
       region_[cell] = 1;
       region_cells_.push_back(cell);
-      if (depth < margin) for_each_neighbour(grid, cell, [&](int next) { if (!region_[next]) next_layer.push_back(next); });
+      if (depth < margin)
+        for_each_neighbour(grid, cell, [&](int next) {
+          if (!region_[next]) next_layer.push_back(next);
+        });
     }
     layer.swap(next_layer);
   }
@@ -118,7 +121,9 @@ Endgame::Part Endgame::crop(const Config& q, const std::vector<int>& cells) {
   }
   const int w = x1 - part.x0 + 1, h = y1 - part.y0 + 1;
   std::vector<std::uint8_t> passable(static_cast<std::size_t>(w) * h);
-  const auto local = [&](int cell) { return (grid.y(cell) - part.y0) * w + (grid.x(cell) - part.x0); };
+  const auto local = [&](int cell) {
+    return (grid.y(cell) - part.y0) * w + (grid.x(cell) - part.x0);
+  };
   for (int cell : cells) {
     passable[static_cast<std::size_t>(local(cell))] = 1;
     region_[cell] = 2;
@@ -129,8 +134,9 @@ Endgame::Part Endgame::crop(const Config& q, const std::vector<int>& cells) {
     const AgentState& g = instance_->goals[i];
     goals.push_back(AgentState{local(g.cell), g.heading, g.speed});
   }
-  part.instance = make_instance(std::make_shared<const Grid>(w, h, std::move(passable), grid.name()),
-                                instance_->params(), std::move(starts), std::move(goals));
+  part.instance =
+      make_instance(std::make_shared<const Grid>(w, h, std::move(passable), grid.name()),
+                    instance_->params(), std::move(starts), std::move(goals));
   return part;
 }
 

@@ -41,11 +41,11 @@
 namespace mawpf::lacam {
 
 struct EndgameStats {
-  long long attempts = 0;      // sub-instances solved or tried
-  long long sub_agents = 0;    // their agents, summed over the attempts
-  long long iterations = 0;    // LNS2 iterations of the sub-instances, all attempts
-  int solved_agents = 0;       // agents of the solved sub-instances, all attempts
-  double ms = 0;               // time spent, all attempts
+  long long attempts = 0;    // sub-instances solved or tried
+  long long sub_agents = 0;  // their agents, summed over the attempts
+  long long iterations = 0;  // LNS2 iterations of the sub-instances, all attempts
+  int solved_agents = 0;     // agents of the solved sub-instances, all attempts
+  double ms = 0;             // time spent, all attempts
 };
 
 class Endgame {
