@@ -72,8 +72,8 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
               ->transform(strict_int(1, 1 << 30)),
           {"lacam"});
   tunable(app.add_option("--endgame", f.params.lacam.endgame,
-                         "lacam: solve the region around the last agents away from their goals with LNS2 when "
-                         "the search stagnates (1) or not (0)"),
+                         "lacam: solve the region around the last agents away from their goals on its own (LaCAM, "
+                         "then LNS2) every --endgame-patience PIBT calls (1) or not (0)"),
           {"lacam"});
   tunable(app.add_option("--endgame-max-agents", f.params.lacam.endgame_max_agents,
                          "lacam: agents away from their goals at most for an endgame attempt")
@@ -84,6 +84,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                          "(doubles after each failed one)")
               ->transform(strict_int(1, 1 << 30)),
           {"lacam"});
+  tunable(app.add_option("--endgame-max-doublings", f.params.lacam.endgame_max_doublings,
+                         "lacam: times the wait between endgame attempts doubles after failed ones at most")
+              ->transform(strict_int(0, 40)),
+          {"lacam"});
   tunable(app.add_option("--endgame-radius", f.params.lacam.endgame_radius,
                          "lacam: cells around the routes in the endgame's region (x2, x4 on later attempts)")
               ->transform(strict_int(1, 1 << 16)),
@@ -92,8 +96,12 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                          "lacam: agents in the endgame's region at most")
               ->transform(strict_int(1, 1 << 20)),
           {"lacam"});
+  tunable(app.add_option("--endgame-pibt-calls", f.params.lacam.endgame_pibt_calls,
+                         "lacam: PIBT calls of the endgame's LaCAM on one part of the region")
+              ->transform(strict_int(1, 1 << 30)),
+          {"lacam"});
   tunable(app.add_option("--endgame-iterations", f.params.lacam.endgame_iterations,
-                         "lacam: LNS2 iterations of one endgame attempt")
+                         "lacam: LNS2 iterations on one part of the region (after LaCAM)")
               ->transform(strict_int(1, 1 << 30)),
           {"lacam"});
   tunable(app.add_option("--endgame-wide-budget", f.params.lacam.endgame_wide_budget,

@@ -131,17 +131,23 @@ struct LacamParams {
   // least h has at most endgame_max_agents agents away from their goals, each
   // connected part of the region within endgame_radius * 2^(attempt mod 3)
   // cells of their routes with at most endgame_max_neighbourhood agents is
-  // solved as an instance of its own by LNS2 (endgame_iterations at most).
+  // solved as an instance of its own: by LaCAM (endgame_pibt_calls at most),
+  // else by LNS2 (endgame_iterations at most).
   bool endgame = true;
   int endgame_max_agents = 16;
   long long endgame_patience = 20000;
+  int endgame_max_doublings = 20;  // of the wait after failed attempts
   int endgame_radius = 2;
   int endgame_max_neighbourhood = 96;
   // 40 iterations and 20,000 expansions: with LNS2's own 200 and 200,000 one
   // attempt on 17 agents of warehouse-10-20-10-2-1 took 2.7 s and failed.
   int endgame_iterations = 40;
+  long long endgame_pibt_calls = 50000;
   // Lns2Params::initial_wide_budget and repair_wide_budget of the endgame's LNS2.
   std::int64_t endgame_wide_budget = 20000;
+  // Stop the search (status timeout) after this many PIBT calls; 0: no bound.
+  // The endgame's LaCAM uses it (work, not time: deterministic).
+  long long max_pibt_calls = 0;
 };
 
 struct Lns2Params {

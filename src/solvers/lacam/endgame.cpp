@@ -4,6 +4,7 @@
 #include <deque>
 #include <memory>
 
+#include "mawpf/solvers/lacam.hpp"
 #include "mawpf/solvers/lns2.hpp"
 
 namespace mawpf::lacam {
@@ -140,6 +141,40 @@ Endgame::Part Endgame::crop(const Config& q, const std::vector<int>& cells) {
   return part;
 }
 
+// LaCAM first (bounded by PIBT calls), then LNS2 (soft prioritized planning
+// and repair, bounded by iterations). Neither does all: in one pocket of
+// random-64-64-20 LaCAM over its 12 agents failed in 200,000 PIBT calls and
+// LNS2 took 3 iterations; in three others LaCAM took 4-7 ms and LNS2 failed
+// in 5 s.
+Result Endgame::solve_sub(const Instance& sub, const Deadline& deadline) {
+  const LacamParams& params = options_->params.lacam;
+  SolveOptions o;
+  o.deadline = deadline;
+  o.seed = rng_();
+  o.threads = 1;
+  o.params = options_->params;
+  o.params.tables.exact_radius = 0;
+  o.params.lacam.anytime = false;
+  o.params.lacam.endgame = false;
+  o.params.lacam.max_pibt_calls = params.endgame_pibt_calls;
+  Result result = lacam::solve(sub, o);
+  if (const std::string* calls = result.stats.find("pibt_calls"))
+    stats_.pibt_calls += std::stoll(*calls);
+  if (result.status == SolveStatus::kSolved) {
+    ++stats_.by_lacam;
+    return result;
+  }
+  o.params.lns2.refine = false;
+  o.params.lns2.max_iterations = params.endgame_iterations;
+  o.params.lns2.initial_wide_budget = params.endgame_wide_budget;
+  o.params.lns2.repair_wide_budget = params.endgame_wide_budget;
+  result = lns2::solve(sub, o);
+  if (const std::string* iterations = result.stats.find("lns_iterations")) {
+    stats_.iterations += std::stoll(*iterations);
+  }
+  return result;
+}
+
 // Solves one part; writes its agents' states into `steps` (grown to the
 // longer plan, every agent held at its last state).
 bool Endgame::solve_part(const Config& q, const std::vector<int>& cells, std::vector<Config>& steps,
@@ -150,23 +185,7 @@ bool Endgame::solve_part(const Config& q, const std::vector<int>& cells, std::ve
   if (static_cast<int>(part.members.size()) > params.endgame_max_neighbourhood) return false;
   ++stats_.attempts;
   stats_.sub_agents += static_cast<long long>(part.members.size());
-  // LNS2 (soft prioritized planning, then repair of the colliding agents),
-  // bounded by iterations: a pocket that LaCAM over its own dozen agents did
-  // not solve in 200,000 PIBT calls took LNS2 three iterations.
-  SolveOptions sub_options;
-  sub_options.deadline = deadline;
-  sub_options.seed = rng_();
-  sub_options.threads = 1;
-  sub_options.params = options_->params;
-  sub_options.params.lns2.refine = false;
-  sub_options.params.lns2.max_iterations = params.endgame_iterations;
-  sub_options.params.lns2.initial_wide_budget = params.endgame_wide_budget;
-  sub_options.params.lns2.repair_wide_budget = params.endgame_wide_budget;
-  sub_options.params.tables.exact_radius = 0;
-  const Result result = lns2::solve(part.instance, sub_options);
-  if (const std::string* iterations = result.stats.find("lns_iterations")) {
-    stats_.iterations += std::stoll(*iterations);
-  }
+  const Result result = solve_sub(part.instance, deadline);
   if (result.status != SolveStatus::kSolved) return false;
   const Grid& grid = *instance_->grid;
   const Grid& box = *part.instance.grid;
@@ -192,15 +211,31 @@ std::vector<Config> Endgame::plan(const Config& q, int attempt, const Deadline& 
 
 std::vector<Config> Endgame::plan_parts(const Config& q, int attempt, const Deadline& deadline) {
   const LacamParams& params = options_->params.lacam;
-  mark_region(q, params.endgame_radius << (attempt % 3));
+  // Rounds: the parts solved in one round are driven to their goals, and the
+  // parts left are tried again from there with the next margin (the region
+  // is then smaller: the solved agents rest at their goals).
+  std::vector<Config> steps{q};
+  for (int round = 0; round < 3; ++round) {
+    const Config from = steps.back();
+    mark_region(from, params.endgame_radius << ((attempt + round) % 3));
+    std::vector<Config> segment{from};
+    bool all = true;
+    for (const std::vector<int>& part : region_parts()) {
+      if (deadline.expired()) return {};
+      all = solve_part(from, part, segment, deadline) && all;
+    }
+    // An agent of a part left unsolved stays where it is: only legal at rest.
+    for (std::size_t i = 0; segment.size() > 1 && i < from.size(); ++i) {
+      if (from[i].speed > 0 && segment[1][i] == from[i]) return {};
+    }
+    steps.insert(steps.end(), segment.begin() + 1, segment.end());
+    if (all) return steps;
+    if (segment.size() == 1) return {};  // nothing solved: the next round would be the same
+  }
   // All parts or nothing: a node of some solved parts sent LaCAM's
   // depth-first search down from a configuration it had not chosen, and
   // warehouse-10-20-10-2-1 runs that LaCAM alone solves in 0.1 s took 4 s.
-  std::vector<Config> steps{q};
-  for (const std::vector<int>& part : region_parts()) {
-    if (deadline.expired() || !solve_part(q, part, steps, deadline)) return {};
-  }
-  return steps;
+  return {};
 }
 
 }  // namespace mawpf::lacam

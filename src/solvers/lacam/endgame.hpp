@@ -12,8 +12,8 @@
 // configurations of all 400 and finds it only by luck; prioritized planning
 // cannot find it (the agents that must make way are planned before or after
 // the one that needs the way, and either way one of them does not know).
-// LNS2 over the dozen agents of the pocket finds it in a few iterations
-// (LaCAM over them did not, in 200,000 PIBT calls).
+// LaCAM or LNS2 over the dozen agents of the pocket alone finds it in
+// milliseconds (each fails on some pockets where the other succeeds).
 //
 // The sub-instances: the region is the cells within a margin of the
 // 4-connected routes of the agents away from their goals, and each of its
@@ -27,8 +27,8 @@
 // plan of the goal is backtracked (and, with --anytime, LaCAM* goes on) as
 // for any other goal node.
 //
-// It is deterministic for a seed: the sub-search is bounded
-// by LNS2 iterations, not by time (the deadline only stops it early).
+// It is deterministic for a seed: the sub-searches are bounded by PIBT calls
+// and LNS2 iterations, not by time (the deadline only stops them early).
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -43,7 +43,9 @@ namespace mawpf::lacam {
 struct EndgameStats {
   long long attempts = 0;    // sub-instances solved or tried
   long long sub_agents = 0;  // their agents, summed over the attempts
+  long long pibt_calls = 0;  // LaCAM's PIBT calls on the sub-instances, all attempts
   long long iterations = 0;  // LNS2 iterations of the sub-instances, all attempts
+  long long by_lacam = 0;    // parts solved by LaCAM (the others by LNS2)
   int solved_agents = 0;     // agents of the solved sub-instances, all attempts
   double ms = 0;             // time spent, all attempts
 };
@@ -72,6 +74,7 @@ class Endgame {
     bool away = false;         // some member is away from its goal
   };
   Part crop(const Config& q, const std::vector<int>& cells);
+  Result solve_sub(const Instance& sub, const Deadline& deadline);
   bool solve_part(const Config& q, const std::vector<int>& part, std::vector<Config>& steps,
                   const Deadline& deadline);
   // Appends the cells of a shortest 4-connected route from `from` to `to`.

@@ -118,7 +118,7 @@ bool Search::try_endgame() {
   const long long calls = generator_.stats().pibt_calls;
   if (!endgame_ || best_id_ < 0 || calls < endgame_next_) return false;
   const LacamParams& params = options_->params.lacam;
-  endgame_next_ = calls + (params.endgame_patience << std::min(endgame_failures_, 20));
+  endgame_next_ = calls + (params.endgame_patience << std::min(endgame_failures_, options_->params.lacam.endgame_max_doublings));
   const std::uint32_t* p = packed(best_id_);
   int away = 0;
   for (int i = 0; i < n_; ++i) away += p[i] != model_->index(instance_->goals[i]) ? 1 : 0;
@@ -248,7 +248,9 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
     const EndgameStats& e = endgame_->stats();
     result.stats.set("endgame_attempts", e.attempts);
     result.stats.set("endgame_sub_agents", e.sub_agents);
+    result.stats.set("endgame_pibt_calls", e.pibt_calls);
     result.stats.set("endgame_iterations", e.iterations);
+    result.stats.set("endgame_by_lacam", e.by_lacam);
     result.stats.set("endgame_agents", static_cast<long long>(e.solved_agents));
     result.stats.set("endgame_ms", e.ms);
   }
@@ -263,7 +265,7 @@ Result Search::run() {
   add_node({instance_->starts}, -1);
   while (!open_.empty()) {
     if (race_ != nullptr && race_->lns2_won()) return adopt(race_->take_lns2_plan(), race_->lns2_ms());
-    if (options_->deadline.expired()) return finish(SolveStatus::kTimeout, {});
+    if (options_->deadline.expired() || out_of_work()) return finish(SolveStatus::kTimeout, {});
     const std::int32_t id = open_.back();
     if (is_goal(id)) return solved(id);
     step(id);

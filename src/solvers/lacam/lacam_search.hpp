@@ -76,6 +76,10 @@ class Search {
   std::vector<Config> star_search(long long budget, long long best_soc);
   void watch_progress(std::int32_t created);
   bool try_endgame();
+  bool out_of_work() const {
+    const long long cap = options_->params.lacam.max_pibt_calls;
+    return cap > 0 && generator_.stats().pibt_calls >= cap;
+  }
   ProgressSnapshot snapshot() const;
   bool is_goal(std::int32_t id) const;
   void load_top(std::int32_t id);
