@@ -56,11 +56,15 @@ void Endgame::append_route(int from, int to, std::vector<int>& cells) const {
 
 // Cells within `margin` 4-connected steps of the routes of the agents away
 // from their goals (marked in region_, listed in region_cells_).
-void Endgame::mark_region(const Config& q, int margin) {
+bool Endgame::mark_region(const Config& q, int margin, const Deadline& deadline) {
   const Grid& grid = *instance_->grid;
   std::vector<int> layer;
+  // One breadth-first search per agent away: tens of milliseconds each on a
+  // 1,000 x 1,000 map, so the deadline is checked between them.
   for (int i = 0; i < instance_->num_agents(); ++i) {
-    if (q[i] != instance_->goals[i]) append_route(q[i].cell, instance_->goals[i].cell, layer);
+    if (q[i] == instance_->goals[i]) continue;
+    if (deadline.expired()) return false;
+    append_route(q[i].cell, instance_->goals[i].cell, layer);
   }
   region_.assign(static_cast<std::size_t>(grid.num_cells()), 0);
   region_cells_.clear();
@@ -78,6 +82,7 @@ void Endgame::mark_region(const Config& q, int margin) {
     }
     layer.swap(next_layer);
   }
+  return true;
 }
 
 // The connected parts of the region, each a list of cells.
@@ -217,7 +222,7 @@ std::vector<Config> Endgame::plan_parts(const Config& q, int attempt, const Dead
   std::vector<Config> steps{q};
   for (int round = 0; round < 3; ++round) {
     const Config from = steps.back();
-    mark_region(from, params.endgame_radius << ((attempt + round) % 3));
+    if (!mark_region(from, params.endgame_radius << ((attempt + round) % 3), deadline)) return {};
     std::vector<Config> segment{from};
     bool all = true;
     for (const std::vector<int>& part : region_parts()) {

@@ -64,8 +64,9 @@ class Endgame {
 
  private:
   std::vector<Config> plan_parts(const Config& q, int attempt, const Deadline& deadline);
-  // Marks (region_ = 1) the cells within `margin` steps of the routes.
-  void mark_region(const Config& q, int margin);
+  // Marks (region_ = 1) the cells within `margin` steps of the routes;
+  // false when the deadline passed first.
+  bool mark_region(const Config& q, int margin, const Deadline& deadline);
   std::vector<std::vector<int>> region_parts();
   struct Part {
     Instance instance;         // the part's box as an instance
