@@ -139,6 +139,7 @@ ProgressSnapshot Search::snapshot() const {
   s.hl_nodes = static_cast<long long>(nodes_.size());
   s.pibt_calls = generator_.stats().pibt_calls;
   s.restarts = restarts_;
+  s.endgame_attempts = endgame_ ? endgame_->stats().attempts : 0;
   s.best_h = best_h_ == std::numeric_limits<long long>::max() ? -1 : best_h_;
   s.agents = n_;
   if (!open_.empty()) {

@@ -2,7 +2,7 @@
 // LaCAM's progress line (-v 1, issue 12): about once a second on the log,
 // so that a user sees a long run move: elapsed time, high-level nodes, PIBT
 // calls, restarts, agents at their goal in the configuration being expanded,
-// the best h so far and the resident memory.
+// the best h so far, the endgame's attempts and the resident memory.
 #include <cstdio>
 #include <string>
 
@@ -13,6 +13,7 @@ namespace mawpf::lacam::detail {
 
 struct ProgressSnapshot {
   long long hl_nodes = 0, pibt_calls = 0, restarts = 0, best_h = 0;
+  long long endgame_attempts = 0;  // parts tried by the endgame (endgame.hpp)
   int at_goal = 0, agents = 0;
 };
 
@@ -39,9 +40,10 @@ class Progress {
     const std::string best = s.best_h < 0 ? "-" : std::to_string(s.best_h);
     char line[240];
     std::snprintf(line, sizeof line,
-                  "lacam: %.1f s  hl_nodes %lld  pibt_calls %lld  restarts %lld  at goal %d/%d  best h %s  rss %zu MB",
+                  "lacam: %.1f s  hl_nodes %lld  pibt_calls %lld  restarts %lld  at goal %d/%d  best h %s  "
+                  "endgame %lld  rss %zu MB",
                   now / 1000, s.hl_nodes, s.pibt_calls, s.restarts, s.at_goal, s.agents, best.c_str(),
-                  resident_bytes() >> 20);
+                  s.endgame_attempts, resident_bytes() >> 20);
     options_->log(line);
   }
 
