@@ -20,8 +20,8 @@
 //    Hence every legal successor configuration is eventually generated, and
 //    an exhausted search proves the instance unsolvable (both modes).
 //  - Restarts (not in the paper; DFS runtimes are heavy-tailed when a few
-//    agents get entangled deep in the tree): after 300000 PIBT calls (a
-//    deterministic measure of work, about a second) without a new node of
+//    agents get entangled deep in the tree): after 150000 PIBT calls (a
+//    deterministic measure of work, about half a second) without a new node of
 //    smaller sum of distances, the root is pushed on top of the stack
 //    again, the patience doubling each time. Nodes and the explored table
 //    are kept, so completeness is unaffected. Stat "restarts".

@@ -68,8 +68,9 @@ struct LacamParams {
   bool macro = false;  // commit all L configurations per expansion instead of one
   // Work (PIBT calls, deterministic unlike time) without a new node of
   // smaller h before the first restart; it doubles after each restart.
-  // About a second of generator work on a laptop core. Not a CLI flag.
-  long long initial_patience = 300000;
+  // About half a second of generator work here (--restart-patience). 150,000
+  // since the endgame (300,000 before; docs/decisions.md, "The endgame").
+  long long initial_patience = 150000;
   // After the first solution, improve SoC until the deadline (or anytime_iterations).
   bool anytime = false;
   AnytimeMode anytime_mode = AnytimeMode::kBoth;
