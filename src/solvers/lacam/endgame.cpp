@@ -11,22 +11,24 @@ namespace mawpf::lacam {
 
 namespace {
 
-// The 4-connected passable neighbours of `cell`.
+// The 4-connected passable neighbours of `cell`, from the model's runs of
+// free cells (MotionModel::free_run), east, west, south, north.
 template <class Visit>
-void for_each_neighbour(const Grid& grid, int cell, Visit&& visit) {
-  const int x = grid.x(cell), y = grid.y(cell);
-  if (grid.passable(x + 1, y)) visit(cell + 1);
-  if (grid.passable(x - 1, y)) visit(cell - 1);
-  if (grid.passable(x, y + 1)) visit(cell + grid.width());
-  if (grid.passable(x, y - 1)) visit(cell - grid.width());
+void for_each_neighbour(const MotionModel& model, int cell, Visit&& visit) {
+  for (const int direction : {0, 2, 3, 1}) {
+    if (model.free_run(cell, direction) > 0) visit(cell + model.delta(direction));
+  }
 }
+
+// region_ marks: in the region, in a part already listed, in the part being cropped.
+constexpr std::uint8_t kInRegion = 1, kListed = 2, kCropping = 3;
 
 }  // namespace
 
 Endgame::Endgame(const Instance& instance, const SolveOptions& options)
     : instance_(&instance), options_(&options), rng_(options.seed ^ 0x656e6467616d6531ULL) {}
 
-void Endgame::append_route(int from, int to, std::vector<int>& cells) const {
+void Endgame::append_route(int from, int to, std::vector<int>& cells) {
   const Grid& grid = *instance_->grid;
   if (seen_.size() != static_cast<std::size_t>(grid.num_cells())) {
     seen_.assign(static_cast<std::size_t>(grid.num_cells()), 0);
@@ -43,7 +45,7 @@ void Endgame::append_route(int from, int to, std::vector<int>& cells) const {
   while (!queue.empty() && seen_[to] != stamp_) {
     const int cell = queue.front();
     queue.pop_front();
-    for_each_neighbour(grid, cell, [&](int next) {
+    for_each_neighbour(*instance_->model, cell, [&](int next) {
       if (seen_[next] == stamp_) return;
       seen_[next] = stamp_;
       parent_[next] = cell;
@@ -73,10 +75,10 @@ bool Endgame::mark_region(const Config& q, int margin, const Deadline& deadline)
     next_layer.clear();
     for (int cell : layer) {
       if (region_[cell]) continue;
-      region_[cell] = 1;
+      region_[cell] = kInRegion;
       region_cells_.push_back(cell);
       if (depth < margin)
-        for_each_neighbour(grid, cell, [&](int next) {
+        for_each_neighbour(*instance_->model, cell, [&](int next) {
           if (!region_[next]) next_layer.push_back(next);
         });
     }
@@ -87,17 +89,16 @@ bool Endgame::mark_region(const Config& q, int margin, const Deadline& deadline)
 
 // The connected parts of the region, each a list of cells.
 std::vector<std::vector<int>> Endgame::region_parts() {
-  const Grid& grid = *instance_->grid;
   std::vector<std::vector<int>> parts;
   for (int seed : region_cells_) {
-    if (region_[seed] != 1) continue;  // 2: already in a part
+    if (region_[seed] != kInRegion) continue;  // already in a part
     std::vector<int>& part = parts.emplace_back();
-    region_[seed] = 2;
+    region_[seed] = kListed;
     part.push_back(seed);
     for (std::size_t k = 0; k < part.size(); ++k) {
-      for_each_neighbour(grid, part[k], [&](int next) {
-        if (region_[next] != 1) return;
-        region_[next] = 2;
+      for_each_neighbour(*instance_->model, part[k], [&](int next) {
+        if (region_[next] != kInRegion) return;
+        region_[next] = kListed;
         part.push_back(next);
       });
     }
@@ -114,14 +115,14 @@ Endgame::Part Endgame::crop(const Config& q, const std::vector<int>& cells) {
   part.x0 = grid.width();
   part.y0 = grid.height();
   for (int cell : cells) {
-    region_[cell] = 3;  // this part
+    region_[cell] = kCropping;
     part.x0 = std::min(part.x0, grid.x(cell));
     part.y0 = std::min(part.y0, grid.y(cell));
     x1 = std::max(x1, grid.x(cell));
     y1 = std::max(y1, grid.y(cell));
   }
   for (int i = 0; i < instance_->num_agents(); ++i) {
-    if (region_[q[i].cell] != 3) continue;
+    if (region_[q[i].cell] != kCropping) continue;
     part.members.push_back(i);
     part.away = part.away || q[i] != instance_->goals[i];
   }
@@ -132,7 +133,7 @@ Endgame::Part Endgame::crop(const Config& q, const std::vector<int>& cells) {
   };
   for (int cell : cells) {
     passable[static_cast<std::size_t>(local(cell))] = 1;
-    region_[cell] = 2;
+    region_[cell] = kListed;
   }
   Config starts, goals;
   for (int i : part.members) {

@@ -79,16 +79,16 @@ class Endgame {
   bool solve_part(const Config& q, const std::vector<int>& part, std::vector<Config>& steps,
                   const Deadline& deadline);
   // Appends the cells of a shortest 4-connected route from `from` to `to`.
-  void append_route(int from, int to, std::vector<int>& cells) const;
+  void append_route(int from, int to, std::vector<int>& cells);
 
   const Instance* instance_;
   const SolveOptions* options_;
   std::mt19937_64 rng_;
   EndgameStats stats_;
   // BFS scratch per cell of the map (stamps and parents), reused.
-  mutable std::vector<std::uint32_t> seen_;
-  mutable std::vector<int> parent_;
-  mutable std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> seen_;
+  std::vector<int> parent_;
+  std::uint32_t stamp_ = 0;
   std::vector<std::uint8_t> region_;  // per cell: in the sub-instance
   std::vector<int> region_cells_;
 };

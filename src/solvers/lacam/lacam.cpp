@@ -118,7 +118,7 @@ bool Search::try_endgame() {
   const long long calls = generator_.stats().pibt_calls;
   if (!endgame_ || best_id_ < 0 || calls < endgame_next_) return false;
   const LacamParams& params = options_->params.lacam;
-  endgame_next_ = calls + (params.endgame_patience << std::min(endgame_failures_, options_->params.lacam.endgame_max_doublings));
+  endgame_next_ = calls + (params.endgame_patience << std::min(endgame_failures_, params.endgame_max_doublings));
   const std::uint32_t* p = packed(best_id_);
   int away = 0;
   for (int i = 0; i < n_; ++i) away += p[i] != model_->index(instance_->goals[i]) ? 1 : 0;
