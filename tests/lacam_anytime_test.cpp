@@ -76,11 +76,13 @@ TEST(LacamAnytime, SameSeedSamePlanAndRefinementImproves) {
 
 // The refinement options measured in anytime4 (off by default): adaptive
 // neighbourhood sizes, a least share per kind, repeating a seed that gained,
-// ending an iteration whose seed kept its path. Each gives a valid plan no
-// worse than the first, the same for the same seed; the work curve is written.
+// ending an iteration whose seed kept its path; and without the blockers
+// neighbourhood (on by default). Each gives a valid plan no worse than the
+// first, the same for the same seed; the work curve is written, and the
+// per-kind counts name blockers exactly when it is on.
 TEST(LacamAnytime, RefinementOptionsStayValidAndReproducible) {
   const Instance instance = generated("random-32-32-20", 70, 2);
-  for (int variant = 0; variant < 4; ++variant) {
+  for (int variant = 0; variant < 5; ++variant) {
     SCOPED_TRACE(variant);
     SolveOptions o = anytime_options(9, AnytimeMode::kRefine, 150);
     LacamParams& p = o.params.lacam;
@@ -88,6 +90,7 @@ TEST(LacamAnytime, RefinementOptionsStayValidAndReproducible) {
     if (variant == 1) p.refine_kind_share = 0.1;
     if (variant == 2) p.refine_repeat_seed = true;
     if (variant == 3) p.refine_skip_unchanged = true;
+    if (variant == 4) p.refine_blockers = false;
     const Result a = lacam::solve(instance, o);
     const Result b = lacam::solve(instance, o);
     expect_valid(instance, a);
@@ -102,6 +105,9 @@ TEST(LacamAnytime, RefinementOptionsStayValidAndReproducible) {
       EXPECT_GT(stat(a, "refine_unchanged"), 0);
     }
     EXPECT_GE(stat(a, "refine_wasted_expansions"), 0);
+    const std::string* kinds = a.stats.find("refine_kinds");
+    ASSERT_NE(kinds, nullptr);
+    EXPECT_EQ(kinds->find("blockers:") != std::string::npos, variant != 4) << *kinds;
   }
 }
 

@@ -171,6 +171,8 @@ TEST_F(StrictCli, LifelongGenTasksAndExportFlagsAreStrict) {
   expect_refused(lacam("--anytime-star-share", "0x1p-1"), "--anytime-star-share");
   expect_refused(lacam("--refine-cap-growth", "1e3"), "--refine-cap-growth");
   expect_refused(lacam("--refine-anneal", "inf"), "--refine-anneal");
+  expect_refused(lacam("--refine-blockers-max", "0"), "--refine-blockers-max");
+  expect_refused(lacam("--refine-blockers", "2"), "--refine-blockers");
   const CliRun ok = run_cli(lifelong({"--steps", "5", "--step-time", "1e3", "--no-unstick=false"}));
   ASSERT_EQ(ok.code, 0) << ok.err;
   EXPECT_EQ(load_result(result, load_map(map)).keys.at("unstick"), "1");  // =false means what it says

@@ -19,6 +19,21 @@ CLI::Validator strict_int(long long lo, long long hi) {
       "INT in " + range);
 }
 
+CLI::Validator strict_switch() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text == "1" || text == "true") {
+          text = "1";
+        } else if (text == "0" || text == "false") {
+          text = "0";
+        } else {
+          return "must be 1, 0, true or false, got " + quote(text);
+        }
+        return {};
+      },
+      "0|1");
+}
+
 CLI::Validator strict_seed() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

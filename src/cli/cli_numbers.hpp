@@ -16,6 +16,9 @@ CLI::Validator strict_seed();
 CLI::Validator strict_seconds();
 // A finite decimal number in [lo, hi] (weights, shares).
 CLI::Validator strict_double(double lo, double hi);
+// An on/off switch: 1, 0, true or false (CLI11 alone reads any nonzero
+// integer as true, so "2" or "-1" would pass unnoticed).
+CLI::Validator strict_switch();
 // A finite number > 0 in `unit` (milliseconds, metres, ...), as strict_seconds.
 CLI::Validator strict_positive(const std::string& unit);
 

@@ -73,7 +73,7 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
           {"lacam"});
   tunable(app.add_option("--endgame", f.params.lacam.endgame,
                          "lacam: solve the region around the last agents away from their goals on its own (LaCAM, "
-                         "then LNS2) every --endgame-patience PIBT calls (1) or not (0)"),
+                         "then LNS2) every --endgame-patience PIBT calls (1) or not (0)")->transform(strict_switch()),
           {"lacam"});
   tunable(app.add_option("--endgame-max-agents", f.params.lacam.endgame_max_agents,
                          "lacam: agents away from their goals at most for an endgame attempt")
@@ -127,14 +127,14 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                                 "lacam --anytime: share of the time for LaCAM* when bounded by time")
                      ->transform(strict_double(0.0, 1.0)));
   anytime_option(app.add_option("--anytime-portfolio", f.params.lacam.portfolio,
-                                "lacam --anytime: LNS2 races LaCAM for the first plan on a second thread (1) or not (0)"));
+                                "lacam --anytime: LNS2 races LaCAM for the first plan on a second thread (1) or not (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-parallel", f.params.lacam.parallel_refine,
-                                "lacam --anytime: a second refiner on a second thread, bounded by time (1) or not (0)"));
+                                "lacam --anytime: a second refiner on a second thread, bounded by time (1) or not (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-epoch-ms", f.params.lacam.refine_epoch_ms,
                                 "lacam --anytime: ms between the two refiners' exchanges of plans (--refine-parallel)")
                      ->transform(strict_double(1.0, 1e6)));
   anytime_option(app.add_option("--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
-                                "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)"));
+                                "lacam --anytime: SIPP-like wait jumps on the hold-time plateau (1) or not (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-cap-growth", f.params.lacam.refine_cap_growth,
                                 "lacam --anytime: factor up to which stagnation raises the expansion cap (1: off)")
                      ->transform(strict_int(1, 1 << 20)));
@@ -148,9 +148,14 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                                 "lacam --anytime: least probability of each neighbourhood kind (0: by weight only)")
                      ->transform(strict_double(0.0, 0.25)));
   anytime_option(app.add_option("--refine-repeat-seed", f.params.lacam.refine_repeat_seed,
-                                "lacam --anytime: after a gain, the same seed again (1) or the next delayed agent (0)"));
+                                "lacam --anytime: after a gain, the same seed again (1) or the next delayed agent (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-skip-unchanged", f.params.lacam.refine_skip_unchanged,
-                                "lacam --anytime: end an iteration when the seed keeps its old path (1) or not (0)"));
+                                "lacam --anytime: end an iteration when the seed keeps its old path (1) or not (0)")->transform(strict_switch()));
+  anytime_option(app.add_option("--refine-blockers", f.params.lacam.refine_blockers,
+                                "lacam --anytime: neighbourhoods of the agents blocking the seed's cheaper path (1) or not (0)")->transform(strict_switch()));
+  anytime_option(app.add_option("--refine-blockers-max", f.params.lacam.refine_blockers_max,
+                                "lacam --anytime: agents in a blockers neighbourhood at most, the seed included")
+                     ->transform(strict_int(1, 1 << 20)));
   anytime_option(app.add_option("--refine-weight", f.params.lacam.refine_weight,
                                 "lacam --anytime: weight w of the replanning A* (order g + w h; 1: plain A*)")
                      ->transform(strict_double(1.0, 100.0)));

@@ -108,6 +108,13 @@ struct LacamParams {
   // End an iteration when the seed, replanned first, is back on its old path.
   bool refine_skip_unchanged = false;
   double refine_decay = 0.01;
+  // The "blockers" neighbourhood kind: the seed's path of fewest collisions
+  // among those cheaper than its current one (soft A*, at most
+  // refine_max_expansions), and the agents it meets, at most
+  // refine_blockers_max members in all; the seed takes that path, the others
+  // are replanned around it. false: the four kinds before it.
+  bool refine_blockers = true;
+  int refine_blockers_max = 16;  // 16 ~ 32 > 8 > 4 measured (empty-32-32, 200 agents)
   // --anytime bounded by time, with threads >= 2: LNS2's first plan (soft PP
   // and repair, src/solvers/lacam/portfolio.hpp) races LaCAM's on a second
   // thread, and the first plan found goes to the anytime phase. It wins on

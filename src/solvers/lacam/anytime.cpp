@@ -189,6 +189,7 @@ void AnytimeLoop::write_stats(Stats& stats) const {
     stats.set("refine_expansions", static_cast<long long>(refiner_->expansions()));
     stats.set("refine_wasted_expansions", static_cast<long long>(refiner_->wasted_expansions()));
     stats.set("refine_weights", refiner_->weights());
+    stats.set("refine_kinds", refiner_->kind_stats());
     stats.set("soc_over_expansions", work_curve_);
   }
   if (second_) {

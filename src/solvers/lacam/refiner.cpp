@@ -7,9 +7,21 @@
 #include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/solver.hpp"
 #include "mawpf/util/shuffle.hpp"
+#include "solvers/lacam/blockers.hpp"
 #include "solvers/solver_setup.hpp"
 
 namespace mawpf::lacam {
+
+namespace {
+
+std::vector<NeighborhoodKind> refinement_kinds(bool blockers) {
+  std::vector<NeighborhoodKind> kinds = {NeighborhoodKind::kRandomWalk, NeighborhoodKind::kGoal,
+                                         NeighborhoodKind::kIntersection, NeighborhoodKind::kRandom};
+  if (blockers) kinds.push_back(NeighborhoodKind::kBlockers);
+  return kinds;
+}
+
+}  // namespace
 
 Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamParams& params,
                  std::uint64_t seed)
@@ -28,13 +40,12 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       anneal_(std::max(0.0, params.refine_anneal)),
       repeat_seed_(params.refine_repeat_seed),
       skip_unchanged_(params.refine_skip_unchanged),
+      blockers_max_(params.refine_blockers_max),
       table_(*instance.model),
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
       rng_(seed ^ 0x726566696e657221ULL),
-      selector_({NeighborhoodKind::kRandomWalk, NeighborhoodKind::kGoal,
-                 NeighborhoodKind::kIntersection, NeighborhoodKind::kRandom},
-                params.refine_reaction, params.refine_decay),
+      selector_(refinement_kinds(params.refine_blockers), params.refine_reaction, params.refine_decay),
       tabu_(instance.num_agents(), 0),
       capped_(instance.num_agents(), 0) {
   selector_.set_min_share(params.refine_kind_share);
@@ -153,11 +164,24 @@ int Refiner::pick_delayed_agent() {
   return pick_most_delayed([&](int a) { return costs_[a] - distances_[a]; }, tabu_);
 }
 
-std::vector<int> Refiner::neighborhood(NeighborhoodKind kind) {
+std::vector<int> Refiner::neighborhood(NeighborhoodKind kind, const Deadline& deadline) {
   const NeighborhoodContext ctx{*instance_.model, pool_, graph_, rng_, size_};
   const int seed = pick_delayed_agent();
   seed_ = seed;
+  seed_new_path_.clear();
   if (seed < 0) return {};
+  if (kind == NeighborhoodKind::kBlockers) {
+    const BlockersQuery query{seed, costs_[seed], std::max(size_, blockers_max_), max_expansions_};
+    Blockers found = find_blockers(*instance_.model, tables_.agent(seed), table_, pool_,
+                                   instance_.starts[seed], query, deadline);
+    expansions_ += found.expansions;
+    if (!found.members.empty()) {
+      seed_new_path_ = std::move(found.seed_path);
+      return found.members;
+    }
+    // None within the cap, or too many in the way: a random walk's instead.
+    ++blockers_fallbacks_;
+  }
   if (kind == NeighborhoodKind::kRandom) return random_neighborhood(ctx, seed);
   if (kind == NeighborhoodKind::kIntersection) return intersection_neighborhood(ctx, seed);
   if (kind == NeighborhoodKind::kGoal) return late_crossers(seed);
@@ -214,6 +238,13 @@ bool Refiner::replan(const std::vector<int>& order, long long old_soc, const Dea
     rest -= distances_[a];
     const long long budget = std::min<long long>(old_soc - new_soc - rest, costs_[a] + slack_);
     if (budget < distances_[a]) return false;
+    // A blockers neighbourhood: the seed takes the path that named them.
+    if (a == seed_ && !seed_new_path_.empty() && path_cost(seed_new_path_) <= budget &&
+        table_.path_fits(a, seed_new_path_)) {
+      new_soc += path_cost(seed_new_path_);
+      commit(a, seed_new_path_);
+      continue;
+    }
     // The cap grows 4-fold each time a neighbourhood of this seed hit it, up
     // to cap_growth_ times, and resets when one ends within it: some
     // improvements need a long detour (two agents whose goals block each
@@ -259,52 +290,6 @@ void Refiner::keep_best(const std::vector<int>& agents, const std::vector<Path>&
   at_best_ = false;
 }
 
-std::string Refiner::weights() const {
-  std::string out = selector_.describe();
-  if (size_gain_.size() == 1) return out;
-  for (std::size_t k = 0; k < size_gain_.size(); ++k) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, ",size%d:%.3f", base_size_ << k, size_rate(k));
-    out += buffer;
-  }
-  return out;
-}
-
-// SoC gained per 1,000 expansions with size level k, from its decayed sums.
-double Refiner::size_rate(std::size_t k) const { return 1000.0 * size_gain_[k] / size_work_[k]; }
-
-// Roulette over the size levels by their gain rates, each level kept at a
-// tenth of the best rate at least (no draw with one level: the fixed-size
-// runs keep their random sequence).
-int Refiner::choose_size_level() {
-  if (size_gain_.size() == 1) return 0;
-  double best = 0;
-  for (std::size_t k = 0; k < size_gain_.size(); ++k) best = std::max(best, size_rate(k));
-  std::vector<double> w;
-  double sum = 0;
-  for (std::size_t k = 0; k < size_gain_.size(); ++k) {
-    w.push_back(std::max(size_rate(k), 0.1 * best) + 1e-12);
-    sum += w.back();
-  }
-  double r = uniform01(rng_) * sum;
-  for (std::size_t k = 0; k + 1 < w.size(); ++k) {
-    if (r < w[k]) return static_cast<int>(k);
-    r -= w[k];
-  }
-  return static_cast<int>(w.size()) - 1;
-}
-
-// The gain per expansion (deterministic, unlike time, and what an iteration
-// costs) as a ratio of exponentially decayed sums: gains are rare (one
-// iteration in 20 late on), so a per-iteration weight update as LNS2's
-// decays every size to its floor between two gains.
-void Refiner::update_size_weight(long long gain, std::int64_t expansions) {
-  if (size_gain_.size() == 1) return;
-  constexpr double kKeep = 0.995;  // per iteration of the same level
-  size_gain_[size_level_] = kKeep * size_gain_[size_level_] + static_cast<double>(std::max(0LL, gain));
-  size_work_[size_level_] = kKeep * size_work_[size_level_] + static_cast<double>(std::max<std::int64_t>(expansions, 1));
-}
-
 // Keeps the new paths (accept) or restores the old ones, and updates the
 // costs, the current SoC, the adaptive weights and the counters.
 void Refiner::settle(const std::vector<int>& agents, std::vector<Path>& old_paths, bool accept,
@@ -335,7 +320,7 @@ bool Refiner::step(const Deadline& deadline) {
   size_level_ = choose_size_level();
   size_ = std::min(n_, base_size_ << size_level_);
   const NeighborhoodKind kind = selector_.choose(rng_);
-  const std::vector<int> agents = neighborhood(kind);
+  const std::vector<int> agents = neighborhood(kind, deadline);
   if (agents.empty()) {
     optimal_ = true;
     return false;
@@ -372,6 +357,12 @@ bool Refiner::step(const Deadline& deadline) {
   seed_old_path_ = nullptr;
   capped_[seed_] = hit_cap_ ? capped_[seed_] + 1 : 0;
   const bool accept = complete && new_soc <= old_soc + allow;
+  KindCounts& counts = kind_counts_[static_cast<std::size_t>(kind)];
+  ++counts.iterations;
+  if (accept && new_soc < old_soc) {
+    ++counts.improvements;
+    counts.gained += old_soc - new_soc;
+  }
   settle(agents, old_paths, accept, old_soc, new_soc, expansions_ - expansions_before);
   const bool better = soc_ < best_soc_;
   if (soc_ <= best_soc_) {

@@ -13,7 +13,9 @@
 // most delayed agent that was not a seed yet (a walk only through states from
 // which the agent could still beat its current cost), the agents that cross
 // its goal late (they set its hold time), agents sharing the intersections
-// near its path, and uniformly random agents; it is replanned first.
+// near its path, uniformly random agents, and the agents in the way of its
+// cheaper path of fewest collisions (blockers.hpp; LacamParams::refine_blockers);
+// it is replanned first.
 // All randomness from one std::mt19937_64: same seed, same iterations.
 #include <cstdint>
 #include <string>
@@ -62,9 +64,13 @@ class Refiner {
   std::int64_t wasted_expansions() const { return wasted_expansions_; }
   // The neighbourhood kinds' weights, then the size levels' ("size2:0.700,...").
   std::string weights() const;
+  // Per neighbourhood kind: iterations/improvements/SoC gained
+  // ("randomwalk:812/60/95,..."); blockers also counts its fallbacks to a
+  // random walk (no cheaper path within the cap, or too many in the way).
+  std::string kind_stats() const;
 
  private:
-  std::vector<int> neighborhood(NeighborhoodKind kind);
+  std::vector<int> neighborhood(NeighborhoodKind kind, const Deadline& deadline);
   int choose_size_level();
   double size_rate(std::size_t level) const;
   void update_size_weight(long long gain, std::int64_t expansions);
@@ -101,8 +107,17 @@ class Refiner {
   const bool repeat_seed_;
   const bool skip_unchanged_;
   const Path* seed_old_path_ = nullptr;  // during step(): the seed's path before it
+  const int blockers_max_;
+  // A blockers neighbourhood's cheaper path for the seed (blockers.hpp); empty otherwise.
+  Path seed_new_path_;
   long long unchanged_ = 0;  // iterations ended early: the seed kept its path
   bool gained_ = false;  // the last iteration lowered the current SoC
+  struct KindCounts {
+    long long iterations = 0, improvements = 0, gained = 0;
+  };
+  std::vector<KindCounts> kind_counts_ =  // by NeighborhoodKind
+      std::vector<KindCounts>(static_cast<std::size_t>(NeighborhoodKind::kBlockers) + 1);
+  long long blockers_fallbacks_ = 0;
 
   ReservationTable table_;
   AStarWorkspace workspace_;  // the replanning searches' buffers, kept between them

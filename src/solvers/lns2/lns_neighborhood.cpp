@@ -55,6 +55,8 @@ std::string to_string(NeighborhoodKind kind) {
       return "intersection";
     case NeighborhoodKind::kGoal:
       return "goal";
+    case NeighborhoodKind::kBlockers:
+      return "blockers";
   }
   return "random";
 }

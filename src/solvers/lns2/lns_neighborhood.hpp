@@ -23,7 +23,8 @@ enum class NeighborhoodKind : std::uint8_t {
   kRandomWalk,
   kRandom,
   kIntersection,
-  kGoal
+  kGoal,
+  kBlockers  // LaCAM's refinement: the agents in the way of the seed's cheaper path
 };
 std::string to_string(NeighborhoodKind kind);
 

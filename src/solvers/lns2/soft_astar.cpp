@@ -188,6 +188,7 @@ SoftAStarResult SoftSearch::run(const AgentState& start) {
       result_.status = AStarStatus::kTimeout;
       return result_;
     }
+    if (limits_.max_expansions > 0 && result_.expansions > limits_.max_expansions) break;
     if (limits_.tight_arrival >= 0 && result_.expansions == limits_.tighten_after) {
       max_arrival_ = std::max<int>(limits_.tight_arrival, h0);
       if (top_f > max_arrival_) continue;

@@ -54,6 +54,9 @@ struct SoftAStarLimits {
   // searches wait as long as they need; the budget keeps costly ones bounded.
   int tight_arrival = -1;
   std::int64_t tighten_after = 0;
+  // Expansions after which the search gives up (kNoPath); 0: no cap. For
+  // callers that want a cheap answer or none (LaCAM's refinement).
+  std::int64_t max_expansions = 0;
 };
 
 // Plans `agent` from `start` (time 0) to `to_goal.goal()` against `table`,
