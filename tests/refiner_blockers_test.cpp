@@ -1,11 +1,10 @@
 // LaCAM's refinement, the blockers neighbourhood (src/solvers/lacam/blockers.hpp).
-#include "solvers/lacam/blockers.hpp"
-
 #include <gtest/gtest.h>
 
 #include "mawpf/search/distance_table.hpp"
 #include "mawpf/search/reservation_table.hpp"
 #include "mawpf/search/space_time_astar.hpp"
+#include "solvers/lacam/blockers.hpp"
 #include "solvers/lns2/collision_graph.hpp"
 #include "solvers/solver_setup.hpp"
 #include "test_util.hpp"
@@ -30,7 +29,7 @@ class BlockersTest : public ::testing::Test {
         pool_(*instance_.model, 2) {
     Path resting(9, instance_.starts[1]);
     resting.push_back(testing::at(*grid_, 3, 1, kNorth, 1));  // stay + accelerate
-    resting.push_back(instance_.goals[1]);                     // forward + decelerate
+    resting.push_back(instance_.goals[1]);                    // forward + decelerate
     table_.reserve_path(1, resting);
     pool_.set_path(1, resting);
     AStarResult around = space_time_astar(*instance_.model, tables_.agent(0), table_, 0,
@@ -51,9 +50,9 @@ class BlockersTest : public ::testing::Test {
 TEST_F(BlockersTest, NamesTheAgentInTheWayAndACheaperPath) {
   ASSERT_GT(cost(0), tables_.get(0, instance_.starts[0]));  // the detour costs something
   const std::size_t entries = table_.num_entries();
-  const Blockers found = find_blockers(*instance_.model, tables_.agent(0), table_, pool_,
-                                       instance_.starts[0], BlockersQuery{0, cost(0), 4, 0},
-                                       Deadline());
+  const Blockers found =
+      find_blockers(*instance_.model, tables_.agent(0), table_, pool_, instance_.starts[0],
+                    BlockersQuery{0, cost(0), 4, 0}, Deadline());
   EXPECT_EQ(found.members, (std::vector<int>{0, 1}));
   ASSERT_FALSE(found.seed_path.empty());
   EXPECT_LT(path_cost(found.seed_path), cost(0));
@@ -70,23 +69,23 @@ TEST_F(BlockersTest, NamesTheAgentInTheWayAndACheaperPath) {
 
 TEST_F(BlockersTest, NothingWhenTooManyInTheWayOrNoCheaperPath) {
   // The seed alone is all the query may return: agent 1 does not fit.
-  EXPECT_TRUE(find_blockers(*instance_.model, tables_.agent(0), table_, pool_,
-                            instance_.starts[0], BlockersQuery{0, cost(0), 1, 0}, Deadline())
+  EXPECT_TRUE(find_blockers(*instance_.model, tables_.agent(0), table_, pool_, instance_.starts[0],
+                            BlockersQuery{0, cost(0), 1, 0}, Deadline())
                   .members.empty());
   // No path of agent 1 arrives before its c*: asked for one cheaper than
   // c*, the query finds none.
   const int c_star = tables_.get(1, instance_.starts[1]);
-  const Blockers none = find_blockers(*instance_.model, tables_.agent(1), table_, pool_,
-                                      instance_.starts[1], BlockersQuery{1, c_star, 4, 0},
-                                      Deadline());
+  const Blockers none =
+      find_blockers(*instance_.model, tables_.agent(1), table_, pool_, instance_.starts[1],
+                    BlockersQuery{1, c_star, 4, 0}, Deadline());
   EXPECT_TRUE(none.members.empty());
   EXPECT_TRUE(none.seed_path.empty());
 }
 
 TEST_F(BlockersTest, TheExpansionCapGivesUp) {
-  const Blockers capped = find_blockers(*instance_.model, tables_.agent(0), table_, pool_,
-                                        instance_.starts[0], BlockersQuery{0, cost(0), 4, 1},
-                                        Deadline());
+  const Blockers capped =
+      find_blockers(*instance_.model, tables_.agent(0), table_, pool_, instance_.starts[0],
+                    BlockersQuery{0, cost(0), 4, 1}, Deadline());
   EXPECT_TRUE(capped.members.empty());
   EXPECT_LE(capped.expansions, 2);
 }

@@ -27,8 +27,8 @@ struct Blockers {
 
 struct BlockersQuery {
   int seed;
-  int seed_cost;          // the seed's current cost: the new path arrives before it
-  int max_members;        // the seed included
+  int seed_cost;                // the seed's current cost: the new path arrives before it
+  int max_members;              // the seed included
   std::int64_t max_expansions;  // of the soft search (0: no cap)
 };
 

@@ -25,8 +25,8 @@ std::string Refiner::kind_stats() const {
     if (c.iterations == 0) continue;
     char buffer[96];
     std::snprintf(buffer, sizeof buffer, "%s%s:%lld/%lld/%lld", out.empty() ? "" : ",",
-                  to_string(static_cast<NeighborhoodKind>(k)).c_str(), c.iterations,
-                  c.improvements, c.gained);
+                  to_string(static_cast<NeighborhoodKind>(k)).c_str(), c.iterations, c.improvements,
+                  c.gained);
     out += buffer;
   }
   if (blockers_fallbacks_ > 0) out += ",blockers_fallbacks:" + std::to_string(blockers_fallbacks_);
@@ -64,8 +64,10 @@ int Refiner::choose_size_level() {
 void Refiner::update_size_weight(long long gain, std::int64_t expansions) {
   if (size_gain_.size() == 1) return;
   constexpr double kKeep = 0.995;  // per iteration of the same level
-  size_gain_[size_level_] = kKeep * size_gain_[size_level_] + static_cast<double>(std::max(0LL, gain));
-  size_work_[size_level_] = kKeep * size_work_[size_level_] + static_cast<double>(std::max<std::int64_t>(expansions, 1));
+  size_gain_[size_level_] =
+      kKeep * size_gain_[size_level_] + static_cast<double>(std::max(0LL, gain));
+  size_work_[size_level_] =
+      kKeep * size_work_[size_level_] + static_cast<double>(std::max<std::int64_t>(expansions, 1));
 }
 
 }  // namespace mawpf::lacam
