@@ -119,12 +119,9 @@ bool Search::try_endgame() {
   if (!endgame_ || best_id_ < 0 || calls < endgame_next_) return false;
   const LacamParams& params = options_->params.lacam;
   endgame_next_ = calls + (params.endgame_patience << std::min(endgame_failures_, params.endgame_max_doublings));
-  const std::uint32_t* p = packed(best_id_);
-  int away = 0;
-  for (int i = 0; i < n_; ++i) away += p[i] != model_->index(instance_->goals[i]) ? 1 : 0;
-  if (away > params.endgame_max_agents) return false;
+  if (agents_away(best_id_) > params.endgame_max_agents) return false;
   Config q;
-  unpack(p, q);
+  unpack(packed(best_id_), q);
   std::vector<Config> steps = endgame_->plan(q, endgame_attempt_++, options_->deadline);
   if (steps.size() >= 2) {
     steps.erase(steps.begin());  // Q_0 is the node's own configuration
@@ -142,11 +139,15 @@ ProgressSnapshot Search::snapshot() const {
   s.endgame_attempts = endgame_ ? endgame_->stats().attempts : 0;
   s.best_h = best_h_ == std::numeric_limits<long long>::max() ? -1 : best_h_;
   s.agents = n_;
-  if (!open_.empty()) {
-    const std::uint32_t* p = packed(open_.back());
-    for (int i = 0; i < n_; ++i) s.at_goal += p[i] == model_->index(instance_->goals[i]) ? 1 : 0;
-  }
+  if (!open_.empty()) s.at_goal = n_ - agents_away(open_.back());
   return s;
+}
+
+int Search::agents_away(std::int32_t id) const {
+  const std::uint32_t* p = packed(id);
+  int away = 0;
+  for (int i = 0; i < n_; ++i) away += p[i] != model_->index(instance_->goals[i]) ? 1 : 0;
+  return away;
 }
 
 bool Search::is_goal(std::int32_t id) const {

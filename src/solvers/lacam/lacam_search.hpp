@@ -82,6 +82,7 @@ class Search {
   }
   ProgressSnapshot snapshot() const;
   bool is_goal(std::int32_t id) const;
+  int agents_away(std::int32_t id) const;  // agents of node `id` not on their goal states
   void load_top(std::int32_t id);
   int collect_constraints(std::int32_t id, std::size_t low);
   void expand_low(std::int32_t id, std::size_t low, int depth);

@@ -16,7 +16,8 @@ namespace {
 
 std::vector<NeighborhoodKind> refinement_kinds(bool blockers) {
   std::vector<NeighborhoodKind> kinds = {NeighborhoodKind::kRandomWalk, NeighborhoodKind::kGoal,
-                                         NeighborhoodKind::kIntersection, NeighborhoodKind::kRandom};
+                                         NeighborhoodKind::kIntersection,
+                                         NeighborhoodKind::kRandom};
   if (blockers) kinds.push_back(NeighborhoodKind::kBlockers);
   return kinds;
 }
@@ -45,7 +46,8 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       pool_(*instance.model, instance.num_agents()),
       graph_(instance.num_agents()),
       rng_(seed ^ 0x726566696e657221ULL),
-      selector_(refinement_kinds(params.refine_blockers), params.refine_reaction, params.refine_decay),
+      selector_(refinement_kinds(params.refine_blockers), params.refine_reaction,
+                params.refine_decay),
       tabu_(instance.num_agents(), 0),
       capped_(instance.num_agents(), 0) {
   selector_.set_min_share(params.refine_kind_share);
@@ -292,8 +294,9 @@ void Refiner::keep_best(const std::vector<int>& agents, const std::vector<Path>&
 
 // Keeps the new paths (accept) or restores the old ones, and updates the
 // costs, the current SoC, the adaptive weights and the counters.
-void Refiner::settle(const std::vector<int>& agents, std::vector<Path>& old_paths, bool accept,
-                     long long old_soc, long long new_soc, std::int64_t work) {
+void Refiner::settle(NeighborhoodKind kind, const std::vector<int>& agents,
+                     std::vector<Path>& old_paths, bool accept, long long old_soc,
+                     long long new_soc, std::int64_t work) {
   if (!accept) wasted_expansions_ += work;
   if (accept && new_soc > old_soc) {
     keep_best(agents, old_paths);
@@ -312,8 +315,14 @@ void Refiner::settle(const std::vector<int>& agents, std::vector<Path>& old_path
   selector_.update(accept ? static_cast<double>(std::max(0LL, old_soc - new_soc)) : 0.0,
                    static_cast<int>(agents.size()));
   update_size_weight(accept ? old_soc - new_soc : 0, work);
+  KindCounts& counts = kind_counts_[static_cast<std::size_t>(kind)];
   ++iterations_;
-  if (accept && new_soc < old_soc) ++improvements_;
+  ++counts.iterations;
+  if (accept && new_soc < old_soc) {
+    ++improvements_;
+    ++counts.improvements;
+    counts.gained += old_soc - new_soc;
+  }
 }
 
 bool Refiner::step(const Deadline& deadline) {
@@ -357,13 +366,7 @@ bool Refiner::step(const Deadline& deadline) {
   seed_old_path_ = nullptr;
   capped_[seed_] = hit_cap_ ? capped_[seed_] + 1 : 0;
   const bool accept = complete && new_soc <= old_soc + allow;
-  KindCounts& counts = kind_counts_[static_cast<std::size_t>(kind)];
-  ++counts.iterations;
-  if (accept && new_soc < old_soc) {
-    ++counts.improvements;
-    counts.gained += old_soc - new_soc;
-  }
-  settle(agents, old_paths, accept, old_soc, new_soc, expansions_ - expansions_before);
+  settle(kind, agents, old_paths, accept, old_soc, new_soc, expansions_ - expansions_before);
   const bool better = soc_ < best_soc_;
   if (soc_ <= best_soc_) {
     best_soc_ = soc_;

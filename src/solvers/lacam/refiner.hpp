@@ -87,8 +87,8 @@ class Refiner {
               long long& new_soc);
   long long allowed_increase();
   void keep_best(const std::vector<int>& agents, const std::vector<Path>& old_paths);
-  void settle(const std::vector<int>& agents, std::vector<Path>& old_paths, bool accept,
-              long long old_soc, long long new_soc, std::int64_t work);
+  void settle(NeighborhoodKind kind, const std::vector<int>& agents, std::vector<Path>& old_paths,
+              bool accept, long long old_soc, long long new_soc, std::int64_t work);
 
   const Instance& instance_;
   DistanceTables& tables_;
