@@ -250,7 +250,8 @@ Instance load_solve_instance(const SolveFlags& f) {
 SolveRun run_solve_on(const Instance& instance, const SolveFlags& f, std::ostream& log) {
   auto memory = f.mem_limit_mb > 0 ? std::make_shared<MemoryWatch>(f.mem_limit_mb << 20) : nullptr;
   SolveOptions options;
-  options.deadline = Deadline(f.seconds * 1000.0, memory);
+  // Anytime solvers stop early by the time their best plan takes to write (SPEC 7).
+  options.deadline = Deadline(f.seconds * 1000.0, memory).with_output_reserve();
   options.seed = f.seed;
   options.verbosity = f.verbosity;
   options.params = f.params;

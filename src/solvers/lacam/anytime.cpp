@@ -1,10 +1,12 @@
 #include "solvers/lacam/anytime.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <string>
 
+#include "mawpf/util/background_release.hpp"
 #include "solvers/lacam/refiner.hpp"
 #include "solvers/lacam/second_refiner.hpp"
 
@@ -33,17 +35,39 @@ class AnytimeLoop {
         star_done_(star == nullptr || params_.anytime_mode == AnytimeMode::kRefine),
         best_(sum_of_costs(plan, instance.goals)) {
     if (params_.anytime_mode != AnytimeMode::kStar) make_refiners(tables);
+    deadline_.reserve_for_plan(plan_states());
   }
 
   void run(double first_ms, Stats& stats);
+  // The refiner and its exact tables (500 MB at 400 agents on
+  // warehouse-20-40-10-2-2) took 13 and 25 ms to free in place, after the
+  // deadline and before the result file (SPEC 7): freed on another thread.
+  ~AnytimeLoop() {
+    second_.reset();  // joins its thread, which reads the plan
+    struct Leftovers {
+      std::unique_ptr<DistanceTables> tables;
+      std::unique_ptr<Refiner> refiner;  // destroyed first: it reads the tables
+    };
+    if (refiner_ || exact_tables_) release_in_background(Leftovers{std::move(exact_tables_), std::move(refiner_)});
+  }
+  AnytimeLoop(const AnytimeLoop&) = delete;
+  AnytimeLoop& operator=(const AnytimeLoop&) = delete;
 
  private:
   void make_refiners(DistanceTables& tables);
   bool rounds_left() const { return by_time_ || rounds_ < params_.anytime_iterations; }
   bool refine_done() const { return !refiner_ || refiner_->optimal(); }
   void sample() {
-    curve_ += ";" + std::to_string(static_cast<long long>(deadline_.elapsed_ms())) + ":" +
-              std::to_string(best_);
+    deadline_.reserve_for_plan(plan_states());
+    curve_ += ';';
+    curve_ += std::to_string(static_cast<long long>(deadline_.elapsed_ms()));
+    curve_ += ':';
+    curve_ += std::to_string(best_);
+  }
+  // The best plan's size: the refiner's when it holds the best.
+  std::size_t plan_states() const {
+    const std::size_t steps = refiner_ && refiner_->soc() <= best_ ? refiner_->plan_steps() : plan_.size();
+    return steps * static_cast<std::size_t>(instance_.num_agents());
   }
   bool round();
   void star_round();
@@ -64,9 +88,8 @@ class AnytimeLoop {
   bool star_done_;
   long long best_;
   std::string curve_;
-  std::optional<DistanceTables>
-      exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
-  std::optional<Refiner> refiner_;
+  std::unique_ptr<DistanceTables> exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
+  std::unique_ptr<Refiner> refiner_;
   std::optional<SecondRefiner> second_;
   long long rounds_ = 0, star_rounds_ = 0, star_improvements_ = 0, exchanges_ = 0, merged_ = 0;
   double star_ms_ = 0, refine_ms_ = 0;
@@ -80,14 +103,14 @@ class AnytimeLoop {
 void AnytimeLoop::make_refiners(DistanceTables& tables) {
   DistanceTables* refine_tables = &tables;
   if (tables.exact_radius() > 0 && agent_states(instance_) <= options_.params.tables.refine_exact_work) {
-    exact_tables_.emplace(instance_, 0);
+    exact_tables_ = std::make_unique<DistanceTables>(instance_, 0);
     exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
     refine_tables = &*exact_tables_;
   }
   // A warm-up cut short by the deadline leaves tables unfinished, and the
   // refiner reads every agent's c*_i when it is made: past the deadline.
   if (deadline_.expired()) return;
-  refiner_.emplace(instance_, *refine_tables, params_, options_.seed);
+  refiner_ = std::make_unique<Refiner>(instance_, *refine_tables, params_, options_.seed);
   refiner_->load(plan_);
   if (second_refiner_applies(instance_, options_)) {
     second_.emplace(instance_, params_, options_.seed ^ 0x7365636f6e643221ULL);
@@ -119,8 +142,10 @@ void AnytimeLoop::refine_round() {
   }
   refine_ms_ += deadline_.elapsed_ms() - t0;
   for (; refiner_->expansions() >= next_mark_; next_mark_ += kExpansionMark) {
-    work_curve_ += (work_curve_.empty() ? "" : ";") + std::to_string(next_mark_ / 1'000'000) +
-                   "M:" + std::to_string(std::min(best_, refiner_->soc()));
+    if (!work_curve_.empty()) work_curve_ += ';';
+    work_curve_ += std::to_string(next_mark_ / 1'000'000);
+    work_curve_ += "M:";
+    work_curve_ += std::to_string(std::min(best_, refiner_->soc()));
   }
 }
 

@@ -75,10 +75,16 @@ void Refiner::load(const std::vector<Config>& plan) {
   optimal_ = false;
 }
 
-std::vector<Config> Refiner::plan() const {
+std::size_t Refiner::plan_steps() const {
   const std::vector<Path>& paths = at_best_ ? pool_.paths() : best_paths_;
   std::size_t length = 1;
   for (const Path& p : paths) length = std::max(length, p.size());
+  return length;
+}
+
+std::vector<Config> Refiner::plan() const {
+  const std::vector<Path>& paths = at_best_ ? pool_.paths() : best_paths_;
+  const std::size_t length = plan_steps();
   std::vector<Config> out(length, Config(n_));
   for (int i = 0; i < n_; ++i) {
     const Path& p = paths[i];

@@ -48,6 +48,8 @@ class Refiner {
   long long soc() const { return best_soc_; }
   // The best solution as Q_0..Q_k (agents that arrived early wait at their goals).
   std::vector<Config> plan() const;
+  // plan().size() without building it.
+  std::size_t plan_steps() const;
   // Makes the best plan the current one and takes `other`'s paths (a solution
   // of the same instance, e.g. another refiner's) where they are cheaper and
   // fit among the current paths: one agent at a time, else together with one
