@@ -97,3 +97,35 @@ TEST(RefinerMerge, SecondRefinerEpochs) {
 
 }  // namespace
 }  // namespace mawpf
+
+namespace mawpf {
+namespace {
+
+// The second refiner's pacing (LacamParams::refine_busy_share): a share of 1
+// is never reached by one thread (its CPU time is at most its wall time), so
+// every paired epoch is followed by a pause; a share of 0 never pauses. The
+// plan is valid either way.
+TEST(RefinerMerge, SecondRefinerPausesWhenNoCoreIsFree) {
+  const Solved s = crowded();
+  for (const double share : {1.0, 0.0}) {
+    SCOPED_TRACE(share);
+    SolveOptions o = testing::solve_options(5, 1500);
+    o.threads = 2;
+    o.params.lacam.anytime = true;
+    o.params.lacam.anytime_mode = AnytimeMode::kRefine;
+    o.params.lacam.refine_epoch_ms = 50;
+    o.params.lacam.refine_busy_share = share;
+    o.params.lacam.refine_pause_epochs = 3;
+    const Result r = lacam::solve(s.instance, o);
+    testing::expect_solved_and_valid(s.instance, r);
+    const long long paused = testing::stat(r, "refine2_paused_epochs");
+    if (share > 0) {
+      EXPECT_GT(paused, 0);
+    } else {
+      EXPECT_EQ(paused, 0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mawpf

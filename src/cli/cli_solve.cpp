@@ -130,6 +130,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                                 "lacam --anytime: LNS2 races LaCAM for the first plan on a second thread (1) or not (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-parallel", f.params.lacam.parallel_refine,
                                 "lacam --anytime: a second refiner on a second thread, bounded by time (1) or not (0)")->transform(strict_switch()));
+  anytime_option(app.add_option("--refine-busy-share", f.params.lacam.refine_busy_share,
+                                "lacam --anytime: pause the second refiner after an epoch in which the main thread "
+                                "got less than this share of a core (0: never)")
+                     ->transform(strict_double(0.0, 1.0)));
   anytime_option(app.add_option("--refine-epoch-ms", f.params.lacam.refine_epoch_ms,
                                 "lacam --anytime: ms between the two refiners' exchanges of plans (--refine-parallel)")
                      ->transform(strict_double(1.0, 1e6)));

@@ -134,6 +134,14 @@ struct LacamParams {
   // the two refiners takes the better one's plan.
   bool parallel_refine = true;
   double refine_epoch_ms = 200;
+  // A paired epoch in which the calling thread got less than this share of a
+  // core (its CPU time over the epoch's wall time) means that no core was
+  // free (another solve on the machine): the second refiner then pauses for
+  // refine_pause_epochs epochs, and the calling thread refines alone. At -j 2
+  // on empty-32-32 (200 agents, 25 seeds) one refiner reached SoC/LB 1.507 at
+  // 3.3 s against 1.558 with two (docs/decisions.md). 0: never pause.
+  double refine_busy_share = 0.75;
+  int refine_pause_epochs = 10;
   // Endgame (src/solvers/lacam/endgame.hpp): every endgame_patience PIBT
   // calls (doubling after each attempt that adds nothing), when the node of
   // least h has at most endgame_max_agents agents away from their goals, each

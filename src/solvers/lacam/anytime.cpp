@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mawpf/util/background_release.hpp"
+#include "mawpf/util/thread_clock.hpp"
 #include "solvers/lacam/refiner.hpp"
 #include "solvers/lacam/second_refiner.hpp"
 
@@ -73,6 +74,7 @@ class AnytimeLoop {
   void star_round();
   void refine_round();
   void exchange();
+  void pace_second(bool paired, double wall_ms, double cpu_ms);
   void write_stats(Stats& stats) const;
 
   const Instance& instance_;
@@ -91,6 +93,8 @@ class AnytimeLoop {
   std::unique_ptr<DistanceTables> exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
   std::unique_ptr<Refiner> refiner_;
   std::optional<SecondRefiner> second_;
+  int pause_left_ = 0;             // epochs the second refiner still sits out
+  long long paused_epochs_ = 0;    // in all
   long long rounds_ = 0, star_rounds_ = 0, star_improvements_ = 0, exchanges_ = 0, merged_ = 0;
   double star_ms_ = 0, refine_ms_ = 0;
   // The best SoC at every kExpansionMark refinement expansions: a curve over
@@ -181,6 +185,21 @@ void AnytimeLoop::exchange() {
   }
 }
 
+// After an epoch: a paired one in which this thread got less than
+// refine_busy_share of a core found no free core, so the second refiner
+// pauses (it would only take this thread's time); a paused one counts down.
+void AnytimeLoop::pace_second(bool paired, double wall_ms, double cpu_ms) {
+  if (!paired) {
+    --pause_left_;
+    ++paused_epochs_;
+    return;
+  }
+  const bool measured = cpu_ms >= 0 && wall_ms >= 0.5 * params_.refine_epoch_ms;  // not a cut-short epoch
+  if (measured && cpu_ms < params_.refine_busy_share * wall_ms) {
+    pause_left_ = std::max(0, params_.refine_pause_epochs);
+  }
+}
+
 // With a second refiner: epochs of refine_epoch_ms, each ended by an
 // exchange. Without: one epoch up to the deadline.
 void AnytimeLoop::run(double first_ms, Stats& stats) {
@@ -190,11 +209,14 @@ void AnytimeLoop::run(double first_ms, Stats& stats) {
   bool more = true;
   while (more && !deadline_.expired() && rounds_left()) {
     const Deadline epoch_end = second_ ? deadline_.sooner(params_.refine_epoch_ms) : deadline_;
-    if (second_) second_->start(epoch_end);
+    const bool paired = second_ && pause_left_ == 0;
+    const double wall0 = deadline_.elapsed_ms(), cpu0 = thread_cpu_ms();
+    if (paired) second_->start(epoch_end);
     while (more && !epoch_end.expired() && rounds_left()) more = round();
+    if (paired) exchange();
     if (second_) {
-      exchange();
       more = more || !refine_done();
+      pace_second(paired, deadline_.elapsed_ms() - wall0, thread_cpu_ms() - cpu0);
     }
   }
   if (refiner_ && refiner_->soc() <= best_) plan_ = refiner_->plan();
@@ -222,6 +244,7 @@ void AnytimeLoop::write_stats(Stats& stats) const {
     stats.set("refine2_iterations", r2 != nullptr ? r2->iterations() : 0LL);
     stats.set("refine2_improvements", r2 != nullptr ? r2->improvements() : 0LL);
     stats.set("refine_exchanges", exchanges_);
+    stats.set("refine2_paused_epochs", paused_epochs_);
     stats.set("refine_merged_soc", merged_);
     if (second_->failed()) stats.set("refine2_error", std::string("stopped by an exception"));
   }
