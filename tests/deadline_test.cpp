@@ -32,7 +32,8 @@ TEST(Deadline, TheReserveEndsTheRunEarlyForEveryCopy) {
   const Deadline phase = run.sooner(30'000);
   EXPECT_FALSE(run.expired());
   run.reserve_for_plan(1000);
-  EXPECT_DOUBLE_EQ(copy.reserve_ms(), Deadline::kReserveBaseMs + 1000 * Deadline::kReserveMsPerState);
+  EXPECT_DOUBLE_EQ(copy.reserve_ms(),
+                   Deadline::kReserveBaseMs + 1000 * Deadline::kReserveMsPerState);
   EXPECT_LT(copy.remaining_ms(), 60'000 - Deadline::kReserveBaseMs);
   EXPECT_GT(phase.remaining_ms(), 29'000);  // a phase ending well before the reserve keeps its end
   EXPECT_LE(phase.remaining_ms(), 30'000);
@@ -46,7 +47,8 @@ TEST(Deadline, TheReserveEndsTheRunEarlyForEveryCopy) {
 // Anytime LaCAM and LNS2 refinement report their best plan's size: a whole
 // number of configurations of all agents.
 TEST(Deadline, AnytimeSolversReserveForTheirBestPlan) {
-  const Instance instance = generate_instance(testing::shared_map("random-32-32-20"), 40, ModelParams{}, 3);
+  const Instance instance =
+      generate_instance(testing::shared_map("random-32-32-20"), 40, ModelParams{}, 3);
   for (const std::string solver : {"lacam", "lns2"}) {
     SCOPED_TRACE(solver);
     SolveOptions o = testing::solve_options(3, 60'000);

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <set>
 
-#include "mawpf/util/error.hpp"
-#include "mawpf/model/instance.hpp"
 #include "mawpf/io/text.hpp"
+#include "mawpf/model/instance.hpp"
+#include "mawpf/util/error.hpp"
 
 namespace mawpf {
 
@@ -101,7 +101,8 @@ namespace {
 
 class StateListParser {
  public:
-  StateListParser(const std::string& text, const std::string& file, int line, const Grid& grid, int trot)
+  StateListParser(const std::string& text, const std::string& file, int line, const Grid& grid,
+                  int trot)
       : text_(text), file_(file), line_(line), grid_(grid), trot_(trot) {}
 
   Config parse() {
@@ -160,21 +161,23 @@ class StateListParser {
   std::size_t pos_ = 0;
 };
 
-const std::string& required(const ResultFile& r, const std::string& key, const std::string& file, int last_line) {
+const std::string& required(const ResultFile& r, const std::string& key, const std::string& file,
+                            int last_line) {
   const auto it = r.keys.find(key);
   if (it == r.keys.end()) throw InputError(file, last_line, "missing required key '" + key + "'");
   return it->second;
 }
 
-long long required_int(const ResultFile& r, const std::string& key, const std::string& file, int last_line,
-                       long long lo, long long hi) {
+long long required_int(const ResultFile& r, const std::string& key, const std::string& file,
+                       int last_line, long long lo, long long hi) {
   const std::string& text = required(r, key, file, last_line);
   // Decimal digits only: "10.0", "0xA" and "9e28" are not integers here (and
   // no out-of-range double is ever cast).
   const auto v = parse_int64(text);
   if (!v || *v < lo || *v > hi) {
-    throw InputError(file, r.key_lines.at(key), "'" + key + "' must be an integer in [" + std::to_string(lo) +
-                                                     ", " + std::to_string(hi) + "], got " + quote(text));
+    throw InputError(file, r.key_lines.at(key),
+                     "'" + key + "' must be an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "], got " + quote(text));
   }
   return *v;
 }
@@ -191,10 +194,13 @@ void read_header(ResultFile& r, const std::string& file, int last_line) {
     r.makespan = required_int(r, "makespan", file, last_line, -1, 1LL << 40);
   }
   const auto ms = parse_double(required(r, "comp_time", file, last_line));
-  if (!ms || *ms < 0) throw InputError(file, r.key_lines.at("comp_time"), "'comp_time' is not a number >= 0");
+  if (!ms || *ms < 0)
+    throw InputError(file, r.key_lines.at("comp_time"), "'comp_time' is not a number >= 0");
   r.comp_time_ms = *ms;
-  r.params.vmax = static_cast<int>(required_int(r, "vmax", file, last_line, 1, ModelParams::kMaxVmax));
-  r.params.trot = static_cast<int>(required_int(r, "trot", file, last_line, 1, ModelParams::kMaxTrot));
+  r.params.vmax =
+      static_cast<int>(required_int(r, "vmax", file, last_line, 1, ModelParams::kMaxVmax));
+  r.params.trot =
+      static_cast<int>(required_int(r, "trot", file, last_line, 1, ModelParams::kMaxTrot));
   const std::string& follower = required(r, "follower", file, last_line);
   if (follower != "forbid" && follower != "allow") {
     throw InputError(file, r.key_lines.at("follower"), "'follower' must be forbid or allow");
@@ -223,12 +229,15 @@ ResultFile parse_result(const std::string& text, const std::string& file, const 
   const int last_line = static_cast<int>(lines.size());
   read_header(r, file, last_line);
   for (const char* key : {"starts", "goals"}) {
-    if (r.lifelong && std::string(key) == "goals") continue;  // SPEC 8: lifelong results have no goals
+    if (r.lifelong && std::string(key) == "goals")
+      continue;  // SPEC 8: lifelong results have no goals
     required(r, key, file, last_line);
-    Config config = StateListParser(r.keys[key], file, r.key_lines[key], grid, r.params.trot).parse();
+    Config config =
+        StateListParser(r.keys[key], file, r.key_lines[key], grid, r.params.trot).parse();
     if (static_cast<int>(config.size()) != r.agents) {
-      throw InputError(file, r.key_lines[key], std::string("'") + key + "' has " + std::to_string(config.size()) +
-                                                   " states for " + std::to_string(r.agents) + " agents");
+      throw InputError(file, r.key_lines[key],
+                       std::string("'") + key + "' has " + std::to_string(config.size()) +
+                           " states for " + std::to_string(r.agents) + " agents");
     }
     (std::string(key) == "starts" ? r.starts : r.goals) = std::move(config);
   }
@@ -240,12 +249,16 @@ ResultFile parse_result(const std::string& text, const std::string& file, const 
     const auto colon = line.find(':');
     const auto t = parse_int(colon == std::string::npos ? "" : line.substr(0, colon));
     if (!t || *t != static_cast<int>(r.plan.size())) {
-      throw InputError(file, line_no, "expected '" + std::to_string(r.plan.size()) + ":' at the start of the line");
+      throw InputError(
+          file, line_no,
+          "expected '" + std::to_string(r.plan.size()) + ":' at the start of the line");
     }
-    Config config = StateListParser(line.substr(colon + 1), file, line_no, grid, r.params.trot).parse();
+    Config config =
+        StateListParser(line.substr(colon + 1), file, line_no, grid, r.params.trot).parse();
     if (static_cast<int>(config.size()) != r.agents) {
-      throw InputError(file, line_no, "configuration has " + std::to_string(config.size()) + " states for " +
-                                          std::to_string(r.agents) + " agents");
+      throw InputError(file, line_no,
+                       "configuration has " + std::to_string(config.size()) + " states for " +
+                           std::to_string(r.agents) + " agents");
     }
     if (r.plan.empty()) r.solution_first_line = line_no;
     r.plan.push_back(std::move(config));

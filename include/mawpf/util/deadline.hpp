@@ -22,7 +22,10 @@ class Deadline {
  public:
   using Clock = std::chrono::steady_clock;
   explicit Deadline(double limit_ms = 1e12, std::shared_ptr<MemoryWatch> memory = nullptr)
-      : start_(Clock::now()), limit_ms_(limit_ms), run_limit_ms_(limit_ms), memory_(std::move(memory)) {}
+      : start_(Clock::now()),
+        limit_ms_(limit_ms),
+        run_limit_ms_(limit_ms),
+        memory_(std::move(memory)) {}
   double elapsed_ms() const {
     return std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
   }
@@ -66,7 +69,9 @@ class Deadline {
                          std::memory_order_relaxed);
     }
   }
-  double reserve_ms() const { return reserve_ms_ ? reserve_ms_->load(std::memory_order_relaxed) : 0.0; }
+  double reserve_ms() const {
+    return reserve_ms_ ? reserve_ms_->load(std::memory_order_relaxed) : 0.0;
+  }
 
   // Measured at 400 agents on warehouse-20-40-10-2-2 (129,000 states, 650 MB
   // peak, 2-core EPYC): validate, format and write took 130 ns a state, and
@@ -79,15 +84,16 @@ class Deadline {
   // Where the run ends: the limit, or a phase's end when sooner() moved it,
   // and the run's limit less the output reserve.
   double end_ms() const {
-    return reserve_ms_ ? std::min(limit_ms_, run_limit_ms_ - reserve_ms_->load(std::memory_order_relaxed))
-                       : limit_ms_;
+    return reserve_ms_
+               ? std::min(limit_ms_, run_limit_ms_ - reserve_ms_->load(std::memory_order_relaxed))
+               : limit_ms_;
   }
 
   Clock::time_point start_;
   double limit_ms_;
-  double run_limit_ms_;  // the limit before any sooner()
-  std::shared_ptr<MemoryWatch> memory_;  // shared by copies: one budget per run
-  std::shared_ptr<std::atomic<bool>> cancelled_;  // cancellable(): shared by copies
+  double run_limit_ms_;                              // the limit before any sooner()
+  std::shared_ptr<MemoryWatch> memory_;              // shared by copies: one budget per run
+  std::shared_ptr<std::atomic<bool>> cancelled_;     // cancellable(): shared by copies
   std::shared_ptr<std::atomic<double>> reserve_ms_;  // with_output_reserve(): shared by copies
 };
 

@@ -49,7 +49,8 @@ class AnytimeLoop {
       std::unique_ptr<DistanceTables> tables;
       std::unique_ptr<Refiner> refiner;  // destroyed first: it reads the tables
     };
-    if (refiner_ || exact_tables_) release_in_background(Leftovers{std::move(exact_tables_), std::move(refiner_)});
+    if (refiner_ || exact_tables_)
+      release_in_background(Leftovers{std::move(exact_tables_), std::move(refiner_)});
   }
   AnytimeLoop(const AnytimeLoop&) = delete;
   AnytimeLoop& operator=(const AnytimeLoop&) = delete;
@@ -67,7 +68,8 @@ class AnytimeLoop {
   }
   // The best plan's size: the refiner's when it holds the best.
   std::size_t plan_states() const {
-    const std::size_t steps = refiner_ && refiner_->soc() <= best_ ? refiner_->plan_steps() : plan_.size();
+    const std::size_t steps =
+        refiner_ && refiner_->soc() <= best_ ? refiner_->plan_steps() : plan_.size();
     return steps * static_cast<std::size_t>(instance_.num_agents());
   }
   bool round();
@@ -90,11 +92,12 @@ class AnytimeLoop {
   bool star_done_;
   long long best_;
   std::string curve_;
-  std::unique_ptr<DistanceTables> exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
+  std::unique_ptr<DistanceTables>
+      exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
   std::unique_ptr<Refiner> refiner_;
   std::optional<SecondRefiner> second_;
-  int pause_left_ = 0;             // epochs the second refiner still sits out
-  long long paused_epochs_ = 0;    // in all
+  int pause_left_ = 0;           // epochs the second refiner still sits out
+  long long paused_epochs_ = 0;  // in all
   long long rounds_ = 0, star_rounds_ = 0, star_improvements_ = 0, exchanges_ = 0, merged_ = 0;
   double star_ms_ = 0, refine_ms_ = 0;
   // The best SoC at every kExpansionMark refinement expansions: a curve over
@@ -106,7 +109,8 @@ class AnytimeLoop {
 
 void AnytimeLoop::make_refiners(DistanceTables& tables) {
   DistanceTables* refine_tables = &tables;
-  if (tables.exact_radius() > 0 && agent_states(instance_) <= options_.params.tables.refine_exact_work) {
+  if (tables.exact_radius() > 0 &&
+      agent_states(instance_) <= options_.params.tables.refine_exact_work) {
     exact_tables_ = std::make_unique<DistanceTables>(instance_, 0);
     exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
     refine_tables = &*exact_tables_;
@@ -194,7 +198,8 @@ void AnytimeLoop::pace_second(bool paired, double wall_ms, double cpu_ms) {
     ++paused_epochs_;
     return;
   }
-  const bool measured = cpu_ms >= 0 && wall_ms >= 0.5 * params_.refine_epoch_ms;  // not a cut-short epoch
+  const bool measured =
+      cpu_ms >= 0 && wall_ms >= 0.5 * params_.refine_epoch_ms;  // not a cut-short epoch
   if (measured && cpu_ms < params_.refine_busy_share * wall_ms) {
     pause_left_ = std::max(0, params_.refine_pause_epochs);
   }

@@ -113,7 +113,7 @@ class Refiner {
   // A blockers neighbourhood's cheaper path for the seed (blockers.hpp); empty otherwise.
   Path seed_new_path_;
   long long unchanged_ = 0;  // iterations ended early: the seed kept its path
-  bool gained_ = false;  // the last iteration lowered the current SoC
+  bool gained_ = false;      // the last iteration lowered the current SoC
   struct KindCounts {
     long long iterations = 0, improvements = 0, gained = 0;
   };
