@@ -7,8 +7,14 @@ the overshoot beyond reading (wall - limit - read_time, the promise is
 <= 100 ms; median and max of --repeats runs), peak RSS (/usr/bin/time -v), status, whether the file was written
 and whether `mawpf validate` accepts it. Prints a Markdown table.
 
+A solver may carry flags after '+': `lacam+anytime` runs `--solver lacam --anytime`, `lns2+refine`
+`--solver lns2 --refine` (the anytime runs stop with a plan in hand, so their result file is the
+largest). `--agents NAME:N,...` changes an instance's agent count (e.g. warehouse-20-40-10-2-2:400,
+where anytime LaCAM has its first plan within a second).
+
 usage: time_limit_table.py --mawpf build/mawpf [--maps ../shared/maps] [--work /tmp/mawpf-tl]
                            [--solvers lacam,pibt,pp,lns2] [--limits 0.01,1,3] [--instances all] [--repeats 3]
+                           [--agents NAME:N,...]
 """
 import argparse
 import os
@@ -95,8 +101,9 @@ def scenario(name, map_path, agents, work, seed=1):
 def timed_solve(mawpf, map_path, scen, agents, solver, limit, out):
     if os.path.exists(out):
         os.remove(out)
+    name, *flags = solver.split("+")
     cmd = ["/usr/bin/time", "-v", mawpf, "solve", "-m", map_path, "-i", scen, "-N", str(agents),
-           "--solver", solver, "-t", str(limit), "-o", out]
+           "--solver", name, *[f"--{flag}" for flag in flags], "-t", str(limit), "-o", out]
     start = time.monotonic()
     proc = subprocess.run(cmd, capture_output=True, text=True)
     outer_wall = time.monotonic() - start
@@ -135,7 +142,14 @@ def main():
     p.add_argument("--limits", default="0.01,1,3")
     p.add_argument("--instances", default="all", help="comma-separated names, or all")
     p.add_argument("--repeats", type=int, default=3, help="runs per row (median and max shown)")
+    p.add_argument("--agents", default="", help="NAME:N,... agent counts instead of the defaults")
     a = p.parse_args()
+    counts = {}
+    for item in filter(None, a.agents.split(",")):
+        key, _, value = item.partition(":")
+        if not value.isdigit() or int(value) < 1:
+            p.error(f"--agents: '{item}' is not NAME:N with N >= 1")
+        counts[key] = int(value)
     os.makedirs(a.work, exist_ok=True)
     print("| solver | map | agents | -t (s) | wall - limit (ms) | read_time (ms) | beyond reading (ms), median / max "
           "| peak RSS (MB) | status | soc_lb_exact | file written | valid | exit |")
@@ -144,6 +158,7 @@ def main():
     for name, map_path, agents in instances(a.maps, a.work):
         if a.instances != "all" and name not in a.instances.split(","):
             continue
+        agents = counts.get(name, agents)
         scen = scenario(name, map_path, agents, a.work)
         for solver in a.solvers.split(","):
             for limit in [float(x) for x in a.limits.split(",")]:
