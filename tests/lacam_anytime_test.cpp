@@ -243,7 +243,8 @@ TEST(LacamAnytime, WaitJumpOnTheHoldTimePlateau) {
 // Bounded by the clock, LaCAM* runs in only part of the rounds (star_share);
 // bounded by rounds, in every one.
 TEST(LacamAnytime, StarShareBoundsLacamStarByTime) {
-  const Instance instance = generated("random-32-32-20", 70, 2);
+  // 40 agents: a first plan well within the limit under ThreadSanitizer too.
+  const Instance instance = generated("random-32-32-20", 40, 2);
   SolveOptions timed = anytime_options(9, AnytimeMode::kBoth, 0);
   timed.deadline = Deadline(1500);
   timed.params.lacam.portfolio = false;  // a first plan of LNS2's gets no LaCAM* rounds

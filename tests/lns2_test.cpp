@@ -332,6 +332,7 @@ TEST(Lns2, RefineNeverWorsensSoc) {
     EXPECT_EQ(stat(refined, "first_solution_soc"), soc(instance, plain));
     EXPECT_LE(soc(instance, refined), soc(instance, plain));
     EXPECT_GT(stat(refined, "refine_iterations"), 0);
+    o.deadline = Deadline(60000);  // its own: the runs above may take long (sanitizers)
     const Result again = lns2::solve(instance, o);  // a fixed iteration count is reproducible
     EXPECT_EQ(again.plan, refined.plan);
   }

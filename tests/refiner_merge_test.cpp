@@ -106,18 +106,21 @@ namespace {
 // every paired epoch is followed by a pause; a share of 0 never pauses. The
 // plan is valid either way.
 TEST(RefinerMerge, SecondRefinerPausesWhenNoCoreIsFree) {
-  const Solved s = crowded();
+  // Small enough for a quick first plan under ThreadSanitizer too, and with
+  // delayed agents left for the refiners after it.
+  const Instance instance =
+      generate_instance(testing::shared_map("random-32-32-20"), 60, ModelParams{}, 3);
   for (const double share : {1.0, 0.0}) {
     SCOPED_TRACE(share);
-    SolveOptions o = testing::solve_options(5, 1500);
+    SolveOptions o = testing::solve_options(5, 2000);
     o.threads = 2;
     o.params.lacam.anytime = true;
     o.params.lacam.anytime_mode = AnytimeMode::kRefine;
     o.params.lacam.refine_epoch_ms = 50;
     o.params.lacam.refine_busy_share = share;
     o.params.lacam.refine_pause_epochs = 3;
-    const Result r = lacam::solve(s.instance, o);
-    testing::expect_solved_and_valid(s.instance, r);
+    const Result r = lacam::solve(instance, o);
+    testing::expect_solved_and_valid(instance, r);
     const long long paused = testing::stat(r, "refine2_paused_epochs");
     if (share > 0) {
       EXPECT_GT(paused, 0);
