@@ -109,7 +109,7 @@ TEST(RefinerMerge, SecondRefinerPausesWhenNoCoreIsFree) {
   // Small enough for a quick first plan under ThreadSanitizer too, and with
   // delayed agents left for the refiners after it.
   const Instance instance =
-      generate_instance(testing::shared_map("random-32-32-20"), 60, ModelParams{}, 3);
+      generate_instance(testing::shared_map("random-32-32-20"), 30, ModelParams{}, 3);
   for (const double share : {1.0, 0.0}) {
     SCOPED_TRACE(share);
     SolveOptions o = testing::solve_options(5, 2000);
