@@ -56,7 +56,8 @@ def test_two_threads_take_about_the_time_of_one(instance):
         t.join()
     parallel = time.perf_counter() - start
     assert len(results) == 4 and all(r.solved and r.validate()[0] for r in results)
-    # Each solve runs until the limit less its output reserve (tens of ms, SPEC 7).
-    assert sequential >= 2 * 0.9 * LIMIT
+    # Each solve runs until the limit less its output reserve (SPEC 7): 40 ms
+    # and 260 ns a state of the plan, well under 10 ms more for 30 agents.
+    assert sequential >= 2 * (LIMIT - 0.05)
     # About one time limit (plus the setup of each solve), far from two.
     assert parallel < 0.75 * sequential, f"parallel {parallel:.2f} s, sequential {sequential:.2f} s"

@@ -1,7 +1,6 @@
 #include "mawpf/io/result_io.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <set>
 
@@ -13,43 +12,17 @@ namespace mawpf {
 
 namespace {
 
-// Appends configurations as "(x,y,θ,v)," in place. Why not format_state()
-// per state: a result of 129,000 states (400 agents on warehouse-20-40-10-2-2)
-// took 22 ms that way, several strings per state, past the time limit (SPEC 7).
-class ConfigWriter {
- public:
-  ConfigWriter(const Grid& grid, int trot) : grid_(grid), trot_(trot) {
-    for (int h = 0; h < 4 * trot; ++h) degrees_.push_back(format_degrees(h, trot));
+// "(x,y,θ,v)," per state, appended in place.
+void append_config(std::string& out, const Config& config, const Grid& grid, int trot) {
+  for (const auto& s : config) {
+    append_state(out, s, grid, trot);
+    out += ',';
   }
-  void append(std::string& out, const Config& config) const {
-    for (const auto& s : config) {
-      out += '(';
-      append_int(out, grid_.x(s.cell));
-      out += ',';
-      append_int(out, grid_.y(s.cell));
-      out += ',';
-      const auto heading = static_cast<std::size_t>(s.heading);
-      out += heading < degrees_.size() ? degrees_[heading] : format_degrees(s.heading, trot_);
-      out += ',';
-      append_int(out, s.speed);
-      out += "),";
-    }
-  }
-
- private:
-  static void append_int(std::string& out, long long value) {
-    char buffer[24];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-    out.append(buffer, end);
-  }
-  const Grid& grid_;
-  int trot_;
-  std::vector<std::string> degrees_;  // by heading index
-};
+}
 
 std::string format_config(const Config& config, const Grid& grid, int trot) {
   std::string out;
-  ConfigWriter(grid, trot).append(out, config);
+  append_config(out, config, grid, trot);
   return out;
 }
 
@@ -84,14 +57,13 @@ std::string format_result(const ResultFile& r, const Grid& grid,
   out += "starts=" + format_config(r.starts, grid, trot) + "\n";
   if (!r.lifelong) out += "goals=" + format_config(r.goals, grid, trot) + "\n";
   out += "solution=\n";
-  const ConfigWriter writer(grid, trot);
   constexpr std::size_t kBytesPerState = 16;  // "(123,45,270,1)," and a little
   const auto agents = static_cast<std::size_t>(std::max(r.agents, 0));
   out.reserve(out.size() + r.plan.size() * (agents * kBytesPerState + 8));
   for (std::size_t t = 0; t < r.plan.size(); ++t) {
     out += std::to_string(t);
     out += ':';
-    writer.append(out, r.plan[t]);
+    append_config(out, r.plan[t], grid, trot);
     out += '\n';
   }
   return out;

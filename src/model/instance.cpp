@@ -1,5 +1,6 @@
 #include "mawpf/model/instance.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -34,9 +35,32 @@ std::string format_degrees(int heading, int trot) {
   return buffer;
 }
 
+namespace {
+void append_int(std::string& out, long long value) {
+  char buffer[24];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+  out.append(buffer, end);
+}
+}  // namespace
+
+// Why in place: one string per field and per state took 22 ms for the
+// 129,000 states of 400 agents on warehouse-20-40-10-2-2.
+void append_state(std::string& out, const AgentState& s, const Grid& grid, int trot) {
+  out += '(';
+  append_int(out, grid.x(s.cell));
+  out += ',';
+  append_int(out, grid.y(s.cell));
+  out += ',';
+  out += format_degrees(s.heading, trot);  // short: no allocation
+  out += ',';
+  append_int(out, s.speed);
+  out += ')';
+}
+
 std::string format_state(const AgentState& s, const Grid& grid, int trot) {
-  return "(" + std::to_string(grid.x(s.cell)) + "," + std::to_string(grid.y(s.cell)) + "," +
-         format_degrees(s.heading, trot) + "," + std::to_string(s.speed) + ")";
+  std::string out;
+  append_state(out, s, grid, trot);
+  return out;
 }
 
 }  // namespace mawpf

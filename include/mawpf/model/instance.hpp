@@ -45,5 +45,8 @@ int heading_from_degrees(double degrees, int trot);
 std::string format_degrees(int heading, int trot);
 // "(x,y,theta,v)" as in result files.
 std::string format_state(const AgentState& s, const Grid& grid, int trot);
+// The same appended to `out` in place: result files hold hundreds of
+// thousands of states (SPEC 7 counts writing them within the time limit).
+void append_state(std::string& out, const AgentState& s, const Grid& grid, int trot);
 
 }  // namespace mawpf

@@ -138,8 +138,9 @@ struct LacamParams {
   // core (its CPU time over the epoch's wall time) means that no core was
   // free (another solve on the machine): the second refiner then pauses for
   // refine_pause_epochs epochs, and the calling thread refines alone. At -j 2
-  // on empty-32-32 (200 agents, 25 seeds) one refiner reached SoC/LB 1.507 at
-  // 3.3 s against 1.558 with two (docs/decisions.md). 0: never pause.
+  // on empty-32-32 (200 agents, 25 seeds, one run) SoC/LB at 3.3 s was 1.507
+  // paced, 1.506 with one refiner, 1.550 with two always (docs/decisions.md).
+  // 0: never pause.
   double refine_busy_share = 0.75;
   int refine_pause_epochs = 10;
   // Endgame (src/solvers/lacam/endgame.hpp): every endgame_patience PIBT

@@ -91,8 +91,7 @@ class Solver {
   std::string soc_over_time_;  // refine: "ms:soc;..." at the first solution and each improvement
   long long soc_ = -1;
   void sample_soc() {
-    std::size_t steps = 1;
-    for (const Path& p : pool_.paths()) steps = std::max(steps, p.size());
+    const auto steps = static_cast<std::size_t>(pool_.makespan()) + 1;
     deadline().reserve_for_plan(steps * static_cast<std::size_t>(n_));  // SPEC 7
     if (!soc_over_time_.empty()) soc_over_time_ += ';';
     soc_over_time_ += std::to_string(static_cast<long long>(deadline().elapsed_ms())) + ":" +
