@@ -130,6 +130,9 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                                 "lacam --anytime: LNS2 races LaCAM for the first plan on a second thread (1) or not (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-parallel", f.params.lacam.parallel_refine,
                                 "lacam --anytime: a second refiner on a second thread, bounded by time (1) or not (0)")->transform(strict_switch()));
+  anytime_option(app.add_option("--refine-shared", f.params.lacam.refine_shared,
+                                "lacam --anytime: the two refiners share one plan through a log of changes (1) "
+                                "or exchange plans after each epoch (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-busy-share", f.params.lacam.refine_busy_share,
                                 "lacam --anytime: pause the second refiner after an epoch in which the main thread "
                                 "got less than this share of a core (0: never)")

@@ -134,6 +134,11 @@ struct LacamParams {
   // the two refiners takes the better one's plan.
   bool parallel_refine = true;
   double refine_epoch_ms = 200;
+  // The two refiners share one plan through a log of accepted changes
+  // (src/solvers/lacam/change_log.hpp), each seeding its half of the agents,
+  // instead of exchanging whole plans at the end of each epoch (0: the
+  // exchange, for the ablation). Epochs then only pace the second refiner.
+  bool refine_shared = true;
   // A paired epoch in which the calling thread got less than this share of a
   // core (its CPU time over the epoch's wall time) means that no core was
   // free (another solve on the machine): the second refiner then pauses for

@@ -76,6 +76,7 @@ class AnytimeLoop {
   void star_round();
   void refine_round();
   void exchange();
+  void take_second_best();
   void pace_second(bool paired, double wall_ms, double cpu_ms);
   void write_stats(Stats& stats) const;
 
@@ -95,6 +96,7 @@ class AnytimeLoop {
   std::unique_ptr<DistanceTables>
       exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
   std::unique_ptr<Refiner> refiner_;
+  std::unique_ptr<ChangeLog> log_;  // the refiners' shared plan (before second_: it outlives it)
   std::optional<SecondRefiner> second_;
   int pause_left_ = 0;           // epochs the second refiner still sits out
   long long paused_epochs_ = 0;  // in all
@@ -121,7 +123,11 @@ void AnytimeLoop::make_refiners(DistanceTables& tables) {
   refiner_ = std::make_unique<Refiner>(instance_, *refine_tables, params_, options_.seed);
   refiner_->load(plan_);
   if (second_refiner_applies(instance_, options_)) {
-    second_.emplace(instance_, params_, options_.seed ^ 0x7365636f6e643221ULL);
+    if (params_.refine_shared) {
+      log_ = std::make_unique<ChangeLog>(2);
+      refiner_->share(log_.get(), 0);
+    }
+    second_.emplace(instance_, params_, options_.seed ^ 0x7365636f6e643221ULL, log_.get());
     second_->adopt(plan_);
   }
 }
@@ -135,7 +141,7 @@ void AnytimeLoop::star_round() {
   if (soc < best_) {
     best_ = soc;
     ++star_improvements_;
-    if (refiner_) refiner_->load(found);
+    if (refiner_) refiner_->replace_plan(found);
     plan_ = std::move(found);
     sample();
   }
@@ -144,7 +150,8 @@ void AnytimeLoop::star_round() {
 
 void AnytimeLoop::refine_round() {
   const double t0 = deadline_.elapsed_ms();
-  if (refiner_->step(deadline_) && refiner_->soc() < best_) {
+  refiner_->step(deadline_);
+  if (refiner_->soc() < best_) {  // its own gain or, shared, one of the second refiner's
     best_ = refiner_->soc();
     sample();
   }
@@ -205,6 +212,17 @@ void AnytimeLoop::pace_second(bool paired, double wall_ms, double cpu_ms) {
   }
 }
 
+// With a shared plan: the second refiner's best plan when it is better (it
+// holds a best plan that this one has not seen when a change of this one's
+// made the plan worse before it applied the second one's gains).
+void AnytimeLoop::take_second_best() {
+  second_->join();
+  if (!second_->ready() || second_->failed() || second_->soc() >= best_) return;
+  best_ = second_->soc();
+  plan_ = second_->plan();
+  sample();
+}
+
 // With a second refiner: epochs of refine_epoch_ms, each ended by an
 // exchange. Without: one epoch up to the deadline.
 void AnytimeLoop::run(double first_ms, Stats& stats) {
@@ -216,9 +234,10 @@ void AnytimeLoop::run(double first_ms, Stats& stats) {
     const Deadline epoch_end = second_ ? deadline_.sooner(params_.refine_epoch_ms) : deadline_;
     const bool paired = second_ && pause_left_ == 0;
     const double wall0 = deadline_.elapsed_ms(), cpu0 = thread_cpu_ms();
+    if (log_) refiner_->set_seed_parity(paired ? 0 : -1);
     if (paired) second_->start(epoch_end);
     while (more && !epoch_end.expired() && rounds_left()) more = round();
-    if (paired) exchange();
+    if (paired) log_ ? take_second_best() : exchange();
     if (second_) {
       more = more || !refine_done();
       pace_second(paired, deadline_.elapsed_ms() - wall0, thread_cpu_ms() - cpu0);
@@ -251,6 +270,11 @@ void AnytimeLoop::write_stats(Stats& stats) const {
     stats.set("refine_exchanges", exchanges_);
     stats.set("refine2_paused_epochs", paused_epochs_);
     stats.set("refine_merged_soc", merged_);
+    if (log_) {
+      stats.set("refine_shared_changes", static_cast<long long>(log_->size()));
+      stats.set("refine_lost_changes", refiner_->lost_changes() +
+                                           (r2 != nullptr ? r2->lost_changes() : 0LL));
+    }
     if (second_->failed()) stats.set("refine2_error", std::string("stopped by an exception"));
   }
 }

@@ -169,7 +169,13 @@ int Refiner::pick_delayed_agent() {
       costs_[seed_] - distances_[seed_] >= kHugeDelay) {
     return seed_;
   }
-  return pick_most_delayed([&](int a) { return costs_[a] - distances_[a]; }, tabu_);
+  const auto delay = [&](int a) { return costs_[a] - distances_[a]; };
+  if (seed_parity_ >= 0) {
+    const int own = pick_most_delayed(
+        [&](int a) { return a % 2 == seed_parity_ ? delay(a) : 0; }, tabu_);
+    if (own >= 0) return own;
+  }
+  return pick_most_delayed(delay, tabu_);
 }
 
 std::vector<int> Refiner::neighborhood(NeighborhoodKind kind, const Deadline& deadline) {
@@ -332,6 +338,8 @@ void Refiner::settle(NeighborhoodKind kind, const std::vector<int>& agents,
 }
 
 bool Refiner::step(const Deadline& deadline) {
+  if (log_ != nullptr) catch_up();
+  const long long best_before = best_soc_;
   size_level_ = choose_size_level();
   size_ = std::min(n_, base_size_ << size_level_);
   const NeighborhoodKind kind = selector_.choose(rng_);
@@ -373,13 +381,9 @@ bool Refiner::step(const Deadline& deadline) {
   capped_[seed_] = hit_cap_ ? capped_[seed_] + 1 : 0;
   const bool accept = complete && new_soc <= old_soc + allow;
   settle(kind, agents, old_paths, accept, old_soc, new_soc, expansions_ - expansions_before);
-  const bool better = soc_ < best_soc_;
-  if (soc_ <= best_soc_) {
-    best_soc_ = soc_;
-    at_best_ = true;
-    best_paths_.clear();
-  }
-  return better;
+  if (accept && log_ != nullptr && !publish(agents, old_paths)) ++lost_changes_;
+  note_soc();
+  return best_soc_ < best_before;
 }
 
 }  // namespace mawpf::lacam

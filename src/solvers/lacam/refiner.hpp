@@ -27,6 +27,7 @@
 #include "mawpf/search/space_time_astar.hpp"
 #include "mawpf/solvers/solver_params.hpp"
 #include "mawpf/util/deadline.hpp"
+#include "solvers/lacam/change_log.hpp"
 #include "solvers/lns2/collision_graph.hpp"
 #include "solvers/lns2/lns_neighborhood.hpp"
 
@@ -57,6 +58,25 @@ class Refiner {
   // Returns the SoC gained.
   long long merge(const std::vector<Config>& other);
 
+  // Shares the plan with another refiner through `log` (change_log.hpp), as
+  // reader `reader`: step() first applies the changes the other one made,
+  // and appends its own accepted change when it still fits after them.
+  // (refiner_shared.cpp)
+  void share(ChangeLog* log, int reader);
+  // Seeds are agents with index % 2 == parity while one of them is delayed
+  // (the other refiner takes the other half); -1: any agent.
+  void set_seed_parity(int parity) { seed_parity_ = parity; }
+  // Applies the other refiner's changes not applied yet (step() does first).
+  void catch_up();
+  // A cheaper plan from elsewhere (LaCAM*): load(), and with a log the other
+  // refiner's plan too.
+  void replace_plan(const std::vector<Config>& plan);
+  // Accepted changes dropped as the other refiner's changes came first and
+  // touched the same agents or left the new paths no room; changes applied
+  // from the other refiner.
+  long long lost_changes() const { return lost_changes_; }
+  long long synced_changes() const { return synced_changes_; }
+
   long long iterations() const { return iterations_; }
   long long improvements() const { return improvements_; }
   long long worsenings() const { return worsenings_; }  // accepted, SoC grew
@@ -85,6 +105,10 @@ class Refiner {
   static constexpr int kCapGrowthSteps = 3;
   void commit(int agent, Path path);
   bool try_paths(const std::vector<int>& agents, const std::vector<Path>& paths);
+  bool publish(const std::vector<int>& agents, const std::vector<Path>& old_paths);
+  void apply_change(const std::vector<int>& agents, const std::vector<Path>& paths);
+  bool fits_instead(const std::vector<int>& agents, const std::vector<Path>& paths);
+  void note_soc();  // the current plan is the best one when it is as cheap
   bool replan(const std::vector<int>& order, long long old_soc, const Deadline& deadline,
               long long& new_soc);
   long long allowed_increase();
@@ -140,6 +164,10 @@ class Refiner {
   bool optimal_ = false;
   long long iterations_ = 0, improvements_ = 0, worsenings_ = 0;
   std::int64_t expansions_ = 0, wasted_expansions_ = 0;
+  ChangeLog* log_ = nullptr;  // not owned; null: a plan of its own
+  int reader_ = 0;
+  int seed_parity_ = -1;
+  long long lost_changes_ = 0, synced_changes_ = 0;
 };
 
 }  // namespace mawpf::lacam

@@ -11,8 +11,8 @@ bool second_refiner_applies(const Instance& instance, const SolveOptions& option
 }
 
 SecondRefiner::SecondRefiner(const Instance& instance, const LacamParams& params,
-                             std::uint64_t seed)
-    : instance_(instance), params_(params), seed_(seed) {}
+                             std::uint64_t seed, ChangeLog* log)
+    : instance_(instance), params_(params), seed_(seed), log_(log) {}
 
 SecondRefiner::~SecondRefiner() { join(); }
 
@@ -40,6 +40,10 @@ void SecondRefiner::epoch(const Deadline& epoch_end) {
     tables_->warm_up(1, epoch_end);   // resumes where an earlier epoch stopped
     if (epoch_end.expired()) return;  // the refiner would read unfinished tables
     refiner_.emplace(instance_, *tables_, params_, seed_);
+    if (log_ != nullptr) {
+      refiner_->share(log_, 1);
+      refiner_->set_seed_parity(1);
+    }
   }
   if (!pending_.empty()) {
     refiner_->load(pending_);

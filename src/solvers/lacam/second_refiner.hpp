@@ -5,7 +5,8 @@
 // plan on a thread of its own, in epochs of LacamParams::refine_epoch_ms.
 // Between epochs the two compare: the worse one takes the better one's plan
 // (so both search around the best plan known, from different random
-// neighbourhoods). Only bounded by time: which iterations fit in an epoch
+// neighbourhoods), or, with a shared log, both refine one plan and the
+// epochs only pace the second one (anytime.cpp). Only bounded by time: which iterations fit in an epoch
 // depends on timing, so iteration-bounded runs stay single-threaded and
 // reproducible.
 #include <cstdint>
@@ -26,7 +27,11 @@ bool second_refiner_applies(const Instance& instance, const SolveOptions& option
 
 class SecondRefiner {
  public:
-  SecondRefiner(const Instance& instance, const LacamParams& params, std::uint64_t seed);
+  // With a `log` (LacamParams::refine_shared), the refiner shares the plan
+  // through it as reader 1 and seeds the odd-numbered agents first; adopt()
+  // then only gives the plan the log starts from.
+  SecondRefiner(const Instance& instance, const LacamParams& params, std::uint64_t seed,
+                ChangeLog* log = nullptr);
   ~SecondRefiner();  // joins a running epoch
   SecondRefiner(const SecondRefiner&) = delete;
   SecondRefiner& operator=(const SecondRefiner&) = delete;
@@ -51,6 +56,7 @@ class SecondRefiner {
   const Instance& instance_;
   const LacamParams params_;
   const std::uint64_t seed_;
+  ChangeLog* const log_;  // not owned
   std::optional<DistanceTables> tables_;
   std::optional<Refiner> refiner_;
   std::vector<Config> pending_;  // a plan to load at the next epoch's start
