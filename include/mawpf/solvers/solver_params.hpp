@@ -130,8 +130,8 @@ struct LacamParams {
   double portfolio_delay_ms = 1000;
   // After the first solution, bounded by time, with threads >= 2 and within
   // portfolio_max_work (its own tables): a second refiner on the second core
-  // (src/solvers/lacam/second_refiner.hpp); every refine_epoch_ms the worse of
-  // the two refiners takes the better one's plan.
+  // (src/solvers/lacam/second_refiner.hpp), refining the same plan
+  // (refine_shared) or, without, exchanging plans every refine_epoch_ms.
   bool parallel_refine = true;
   double refine_epoch_ms = 200;
   // The two refiners share one plan through a log of accepted changes
