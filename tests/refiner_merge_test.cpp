@@ -78,7 +78,8 @@ TEST(RefinerMerge, SamePlanGainsNothing) {
 // The second refiner runs in epochs on its own thread and reports its plan.
 TEST(RefinerMerge, SecondRefinerEpochs) {
   const Solved s = crowded();
-  lacam::SecondRefiner second(s.instance, LacamParams{}, 5);
+  DistanceTables tables(s.instance);
+  lacam::SecondRefiner second(s.instance, LacamParams{}, 5, tables.start_distances());
   second.adopt(s.first);
   const Deadline deadline(60000);
   // Epochs until the refiner exists and has iterated (the first epochs build

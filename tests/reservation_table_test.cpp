@@ -213,5 +213,35 @@ TEST(ReservationTable, DenseAndHashedStepsAgree) {
   }
 }
 
+// A cell's last use is found again when the latest slot goes, whether the
+// one before it is a sparse step or a dense one.
+TEST(ReservationTable, LastUseFallsBackAcrossSparseAndDenseSteps) {
+  std::string text = "type octile\nheight 256\nwidth 256\nmap\n";
+  for (int y = 0; y < 256; ++y) text += std::string(256, '.') + "\n";
+  const Grid grid = parse_map(text, "open256.map");
+  MotionModel model(grid, params(FollowerMode::kForbid));
+  ReservationTable table(model);
+  ASSERT_EQ(table.dense_steps(), 16);
+  const int c = grid.cell(10, 10);
+  // Agent k waits on c, accelerates and leaves east: its last step on c is waits[k].
+  const int waits[] = {6, 21, 31};
+  std::vector<Path> paths;
+  for (int k = 0; k < 3; ++k) {
+    Path p(waits[k], st(c, kEast, 0));
+    p.push_back(st(c, kEast, 1));
+    p.push_back(st(c + 1, kEast, 0));
+    paths.push_back(p);
+    table.reserve_path(k, p);
+  }
+  EXPECT_EQ(table.last_reserved_step(c), 31);
+  table.remove_path(2, paths[2]);
+  EXPECT_EQ(table.last_reserved_step(c), 21);
+  table.remove_path(1, paths[1]);
+  EXPECT_EQ(table.last_reserved_step(c), 6);
+  table.remove_path(0, paths[0]);
+  EXPECT_EQ(table.last_reserved_step(c), -1);
+  EXPECT_EQ(table.num_entries(), 0u);
+}
+
 }  // namespace
 }  // namespace mawpf

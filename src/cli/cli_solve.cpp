@@ -133,6 +133,12 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   anytime_option(app.add_option("--refine-shared", f.params.lacam.refine_shared,
                                 "lacam --anytime: the two refiners share one plan through a log of changes (1) "
                                 "or exchange plans after each epoch (0)")->transform(strict_switch()));
+  anytime_option(app.add_option("--refine-lazy-tables", f.params.lacam.refine_lazy_tables,
+                                "lacam --anytime: the refiners' exact tables (when the run's are capped) are built as "
+                                "each is needed (1) or all first (0)")->transform(strict_switch()));
+  anytime_option(app.add_option("--refine-table-builder", f.params.lacam.refine_table_builder,
+                                "lacam --anytime: with --refine-lazy-tables, a second thread builds those tables "
+                                "(1) or the refiner builds each as it needs it (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-busy-share", f.params.lacam.refine_busy_share,
                                 "lacam --anytime: pause the second refiner after an epoch in which the main thread "
                                 "got less than this share of a core (0: never)")

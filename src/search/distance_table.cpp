@@ -207,6 +207,14 @@ void DistanceTable::complete() {
   while (!is_complete()) expand_one();
 }
 
+bool DistanceTable::complete_within(const Deadline& deadline) {
+  while (!is_complete()) {
+    if (deadline.expired()) return false;
+    for (int k = 0; k < kDeadlineStride && !is_complete(); ++k) expand_one();
+  }
+  return true;
+}
+
 std::size_t DistanceTable::bytes() const {
   return size_ * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t) + cell_dist_.bytes();
 }
@@ -225,6 +233,7 @@ std::shared_ptr<DistanceTable> DistanceTables::make(int i) const {
 }
 
 DistanceTable& DistanceTables::agent(int i) {
+  if (!tables_[i] && provider_) tables_[i] = provider_(i);
   if (!tables_[i]) tables_[i] = make(i);
   return *tables_[i];
 }

@@ -1,6 +1,7 @@
 #include "mawpf/search/reservation_table.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <cstring>
 
 namespace mawpf {
@@ -17,7 +18,8 @@ ReservationTable::ReservationTable(const MotionModel& model)
 }
 
 void ReservationTable::clear() {
-  slots_.clear();
+  for (std::vector<TimedSlots>& line : timelines_) line.clear();
+  sparse_entries_ = 0;
   if (dense_rows_used_ > 0) {
     std::memset(static_cast<void*>(&dense_[0]), 0,
                 static_cast<std::size_t>(dense_rows_used_) * num_cells_ * sizeof(CellSlots));
@@ -38,12 +40,25 @@ const ReservationTable::CellSlots* ReservationTable::find(int t, int cell) const
     const CellSlots& cs = dense_[static_cast<std::size_t>(t) * num_cells_ + cell];
     return cs.empty() ? nullptr : &cs;
   }
-  const auto it = slots_.find(key(t, cell));
-  return it == slots_.end() ? nullptr : &it->second;
+  if (timelines_.empty()) return nullptr;
+  const std::vector<TimedSlots>& line = timelines_[cell];
+  const auto it = std::lower_bound(line.begin(), line.end(), t,
+                                   [](const TimedSlots& e, int step) { return e.t < step; });
+  return it != line.end() && it->t == t ? &it->slots : nullptr;
 }
 
 ReservationTable::CellSlots& ReservationTable::slot_for_update(int t, int cell) {
-  if (t >= dense_steps_) return slots_[key(t, cell)];
+  if (t >= dense_steps_) {
+    if (timelines_.empty()) timelines_.resize(static_cast<std::size_t>(num_cells_));
+    std::vector<TimedSlots>& line = timelines_[cell];
+    auto it = std::lower_bound(line.begin(), line.end(), t,
+                               [](const TimedSlots& e, int step) { return e.t < step; });
+    if (it == line.end() || it->t != t) {
+      it = line.insert(it, TimedSlots{t, CellSlots{}});
+      ++sparse_entries_;
+    }
+    return it->slots;
+  }
   if (dense_.size() == 0) dense_ = ZeroedArray<CellSlots>(static_cast<std::size_t>(dense_steps_) * num_cells_);
   dense_rows_used_ = std::max(dense_rows_used_, t + 1);
   return dense_[static_cast<std::size_t>(t) * num_cells_ + cell];
@@ -67,15 +82,33 @@ void ReservationTable::update_slot(int agent, int t, int cell, bool claimed, int
   if (dense) {
     --dense_entries_;
   } else {
-    slots_.erase(key(t, cell));
+    erase_sparse(t, cell);
   }
   // The cell's last use may have been this slot: look further back for one.
-  if (last_step(cell) == t) {
-    int s = t - 1;
-    while (s >= 0 && find(s, cell) == nullptr) --s;
-    set_last_step(cell, s);
-  }
+  if (last_step(cell) == t) set_last_step(cell, previous_use(cell, t));
   while (!entries_per_step_.empty() && entries_per_step_.back() == 0) entries_per_step_.pop_back();
+}
+
+void ReservationTable::erase_sparse(int t, int cell) {
+  std::vector<TimedSlots>& line = timelines_[cell];
+  const auto it = std::lower_bound(line.begin(), line.end(), t,
+                                   [](const TimedSlots& e, int step) { return e.t < step; });
+  if (it == line.end() || it->t != t) return;
+  line.erase(it);
+  --sparse_entries_;
+}
+
+int ReservationTable::previous_use(int cell, int t) const {
+  // Every sparse step lies above every dense one.
+  if (!timelines_.empty()) {
+    const std::vector<TimedSlots>& line = timelines_[cell];
+    const auto it = std::lower_bound(line.begin(), line.end(), t,
+                                     [](const TimedSlots& e, int step) { return e.t < step; });
+    if (it != line.begin()) return std::prev(it)->t;
+  }
+  int s = std::min(t, dense_steps_) - 1;
+  while (s >= 0 && find(s, cell) == nullptr) --s;
+  return s;
 }
 
 void ReservationTable::update_step(int agent, int t, const AgentState& from, const AgentState& to,

@@ -61,6 +61,9 @@ class DistanceTable {
   static constexpr int kDeadlineStride = 4096;
   // Runs the backward search to the end.
   void complete();
+  // As complete(), but gives up once `deadline` has passed (checked every
+  // kDeadlineStride expansions); true when complete.
+  bool complete_within(const Deadline& deadline);
   // No state left to expand: searched to the end, or to the exact radius.
   bool is_complete() const { return frontier_.empty(); }
   // True when some distances are estimates (exact_radius reached).
@@ -137,6 +140,11 @@ class DistanceTables {
   // Makes agent i use `table` (shared, e.g. one table per lifelong task cell)
   // instead of the one for its instance goal.
   void bind(int i, std::shared_ptr<DistanceTable> table) { tables_[i] = std::move(table); }
+  // Where agent(i) takes a table it does not have yet: `provider(i)` when set
+  // (a table built elsewhere, e.g. on another thread), else, or when that
+  // returns null, a new one of its own.
+  using Provider = std::function<std::shared_ptr<DistanceTable>(int)>;
+  void set_provider(Provider provider) { provider_ = std::move(provider); }
   std::uint16_t get(int i, const AgentState& s) { return agent(i).get(s); }
   // c*_i for every agent (from its start); kUnreachable entries mean no path.
   std::vector<int> start_distances();
@@ -158,6 +166,7 @@ class DistanceTables {
   const Instance* instance_;
   int radius_ = 0;
   std::vector<std::shared_ptr<DistanceTable>> tables_;
+  Provider provider_;
 };
 
 }  // namespace mawpf

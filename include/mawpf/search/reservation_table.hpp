@@ -10,8 +10,8 @@
 // cell at every step t >= T_j.
 //
 // Storage: the first steps of a small map (dense_steps(): as many as fit in
-// kDenseBytes) in a dense (t, cell) array, the rest in a hash map keyed by
-// (t, cell), so memory grows with the reserved cells, not with horizon x map
+// kDenseBytes) in a dense (t, cell) array, the rest in one step-sorted array
+// per cell, so memory grows with the reserved cells, not with horizon x map
 // size. Why dense: a hash lookup per generated node was 18% of LaCAM
 // --anytime's refinement time on empty-32-32 (perf). Each slot keeps a count and the sum of
 // the agent ids: when the count is 1 the sum is the owner, which is all a
@@ -20,13 +20,11 @@
 // conservative, never reporting a collision-free step as free.
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 #include <vector>
 
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/model/state.hpp"
 #include "mawpf/model/step_footprint.hpp"
-#include "mawpf/util/hash.hpp"
 #include "mawpf/util/zeroed_array.hpp"
 
 namespace mawpf {
@@ -72,7 +70,7 @@ class ReservationTable {
   // Last step with any reservation or goal-hold start; -1 when empty. From
   // step max_time() + 1 on, the table is the same at every step.
   int max_time() const;
-  std::size_t num_entries() const { return slots_.size() + dense_entries_; }
+  std::size_t num_entries() const { return sparse_entries_ + dense_entries_; }
   // Steps kept in the dense array (0 on a large map).
   int dense_steps() const { return dense_steps_; }
   static constexpr std::size_t kDenseBytes = std::size_t{32} << 20;
@@ -98,16 +96,15 @@ class ReservationTable {
     int agent_plus_one;  // holder + 1, 0: none
     int from;            // first step of the hold, valid when agent_plus_one > 0
   };
-  struct KeyHash {
-    std::size_t operator()(std::uint64_t key) const noexcept { return static_cast<std::size_t>(mix64(key)); }
+  struct TimedSlots {
+    std::int32_t t;
+    CellSlots slots;
   };
-  static std::uint64_t key(int t, int cell) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(t)) << 32) |
-           static_cast<std::uint32_t>(cell);
-  }
 
   const CellSlots* find(int t, int cell) const;
   CellSlots& slot_for_update(int t, int cell);
+  void erase_sparse(int t, int cell);
+  int previous_use(int cell, int t) const;  // last step before t with a slot; -1 if none
   // Adds `delta` (+1 or -1) of `agent` to every slot of one step.
   void update_step(int agent, int t, const AgentState& from, const AgentState& to, int delta);
   void update_slot(int agent, int t, int cell, bool claimed, int delta);
@@ -119,7 +116,13 @@ class ReservationTable {
 
   const MotionModel* model_;
   CollisionRule rule_;
-  std::unordered_map<std::uint64_t, CellSlots, KeyHash> slots_;  // steps >= dense_steps_
+  // Steps >= dense_steps_: per cell, its non-empty slots sorted by step
+  // (sized at the first such step). Why not a hash map of (t, cell): on
+  // warehouse-20-40-10-2-2 (18 dense steps) std::unordered_map's lookups
+  // were 30% of anytime LaCAM's refinement; a cell has few uses, so one
+  // short sorted array per cell is a cache miss or two.
+  std::vector<std::vector<TimedSlots>> timelines_;
+  std::size_t sparse_entries_ = 0;
   int num_cells_;
   int dense_steps_;
   // [t * num_cells_ + cell] for t < dense_steps_, allocated at the first

@@ -139,6 +139,15 @@ struct LacamParams {
   // instead of exchanging whole plans at the end of each epoch (0: the
   // exchange, for the ablation). Epochs then only pace the second refiner.
   bool refine_shared = true;
+  // With capped tables the refiners build exact ones of their own
+  // (TableParams::refine_exact_work): each as a refiner first needs it (c*_i
+  // come from the solver setup), instead of all of them before the first
+  // iteration (0: that warm-up, for the ablation; on two threads it took
+  // 1.3-2.3 s at 400 agents on warehouse-20-40-10-2-2, a third of a 3.3 s run).
+  bool refine_lazy_tables = true;
+  // And, bounded by time on two threads without a second refiner, a thread
+  // builds them, most delayed agent first (src/solvers/lacam/table_builder.hpp).
+  bool refine_table_builder = true;
   // A paired epoch in which the calling thread got less than this share of a
   // core (its CPU time over the epoch's wall time) means that no core was
   // free (another solve on the machine): the second refiner then pauses for

@@ -10,6 +10,7 @@
 #include "mawpf/util/thread_clock.hpp"
 #include "solvers/lacam/refiner.hpp"
 #include "solvers/lacam/second_refiner.hpp"
+#include "solvers/lacam/table_builder.hpp"
 
 namespace mawpf::lacam {
 
@@ -24,9 +25,10 @@ namespace {
 // rounds, epochs and the stats at the end.
 class AnytimeLoop {
  public:
-  AnytimeLoop(const Instance& instance, DistanceTables& tables, const SolveOptions& options,
-              const StarPort* star, std::vector<Config>& plan)
+  AnytimeLoop(const Instance& instance, DistanceTables& tables, const std::vector<int>& distances,
+              const SolveOptions& options, const StarPort* star, std::vector<Config>& plan)
       : instance_(instance),
+        distances_(distances),
         options_(options),
         params_(options.params.lacam),
         deadline_(options.deadline),
@@ -45,18 +47,23 @@ class AnytimeLoop {
   // deadline and before the result file (SPEC 7): freed on another thread.
   ~AnytimeLoop() {
     second_.reset();  // joins its thread, which reads the plan
+    if (builder_) builder_->stop();
     struct Leftovers {
+      std::unique_ptr<TableBuilder> builder;  // its thread joined: only tables left
       std::unique_ptr<DistanceTables> tables;
       std::unique_ptr<Refiner> refiner;  // destroyed first: it reads the tables
     };
-    if (refiner_ || exact_tables_)
-      release_in_background(Leftovers{std::move(exact_tables_), std::move(refiner_)});
+    if (refiner_ || exact_tables_) {
+      release_in_background(
+          Leftovers{std::move(builder_), std::move(exact_tables_), std::move(refiner_)});
+    }
   }
   AnytimeLoop(const AnytimeLoop&) = delete;
   AnytimeLoop& operator=(const AnytimeLoop&) = delete;
 
  private:
   void make_refiners(DistanceTables& tables);
+  void start_builder();
   bool rounds_left() const { return by_time_ || rounds_ < params_.anytime_iterations; }
   bool refine_done() const { return !refiner_ || refiner_->optimal(); }
   void sample() {
@@ -81,6 +88,7 @@ class AnytimeLoop {
   void write_stats(Stats& stats) const;
 
   const Instance& instance_;
+  const std::vector<int>& distances_;  // c*_i from the solver setup
   const SolveOptions& options_;
   const LacamParams& params_;
   const Deadline& deadline_;
@@ -95,6 +103,7 @@ class AnytimeLoop {
   std::string curve_;
   std::unique_ptr<DistanceTables>
       exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
+  std::unique_ptr<TableBuilder> builder_;  // fills exact_tables_ from the second core
   std::unique_ptr<Refiner> refiner_;
   std::unique_ptr<ChangeLog> log_;  // the refiners' shared plan (before second_: it outlives it)
   std::optional<SecondRefiner> second_;
@@ -114,22 +123,41 @@ void AnytimeLoop::make_refiners(DistanceTables& tables) {
   if (tables.exact_radius() > 0 &&
       agent_states(instance_) <= options_.params.tables.refine_exact_work) {
     exact_tables_ = std::make_unique<DistanceTables>(instance_, 0);
-    exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
+    if (!params_.refine_lazy_tables) {
+      exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
+    } else if (params_.refine_table_builder && options_.threads >= 2 && by_time_ &&
+               !second_refiner_applies(instance_, options_)) {
+      start_builder();
+    }
     refine_tables = &*exact_tables_;
   }
   // A warm-up cut short by the deadline leaves tables unfinished, and the
   // refiner reads every agent's c*_i when it is made: past the deadline.
   if (deadline_.expired()) return;
-  refiner_ = std::make_unique<Refiner>(instance_, *refine_tables, params_, options_.seed);
+  refiner_ = std::make_unique<Refiner>(instance_, *refine_tables, params_, options_.seed, &distances_);
   refiner_->load(plan_);
   if (second_refiner_applies(instance_, options_)) {
     if (params_.refine_shared) {
       log_ = std::make_unique<ChangeLog>(2);
       refiner_->share(log_.get(), 0);
     }
-    second_.emplace(instance_, params_, options_.seed ^ 0x7365636f6e643221ULL, log_.get());
+    second_.emplace(instance_, params_, options_.seed ^ 0x7365636f6e643221ULL, distances_,
+                    log_.get());
     second_->adopt(plan_);
   }
+}
+
+// The second core builds the exact tables, most delayed agent first (the
+// refiner's first seeds), while the refiner starts.
+void AnytimeLoop::start_builder() {
+  const std::vector<int> costs = agent_costs(plan_, instance_.goals);
+  std::vector<int> order(costs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return costs[a] - distances_[a] > costs[b] - distances_[b];
+  });
+  builder_ = std::make_unique<TableBuilder>(instance_, std::move(order), deadline_);
+  exact_tables_->set_provider([builder = builder_.get()](int i) { return builder->take(i); });
 }
 
 void AnytimeLoop::star_round() {
@@ -277,13 +305,15 @@ void AnytimeLoop::write_stats(Stats& stats) const {
     }
     if (second_->failed()) stats.set("refine2_error", std::string("stopped by an exception"));
   }
+  if (builder_) stats.set("refine_tables_built", static_cast<long long>(builder_->built()));
 }
 
 }  // namespace
 
-void improve(const Instance& instance, DistanceTables& tables, const SolveOptions& options,
-             double first_ms, const StarPort* star, std::vector<Config>& plan, Stats& stats) {
-  AnytimeLoop(instance, tables, options, star, plan).run(first_ms, stats);
+void improve(const Instance& instance, DistanceTables& tables, const std::vector<int>& distances,
+             const SolveOptions& options, double first_ms, const StarPort* star,
+             std::vector<Config>& plan, Stats& stats) {
+  AnytimeLoop(instance, tables, distances, options, star, plan).run(first_ms, stats);
 }
 
 }  // namespace mawpf::lacam

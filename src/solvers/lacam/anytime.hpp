@@ -37,9 +37,11 @@ struct StarPort {
 };
 
 // Improves `plan` (the first solution, found `first_ms` after the start) in
-// place; `star` may be null (mode refine). Writes the stats listed above.
-void improve(const Instance& instance, DistanceTables& tables, const SolveOptions& options,
-             double first_ms, const StarPort* star, std::vector<Config>& plan, Stats& stats);
+// place; `star` may be null (mode refine); `distances` are the setup's c*_i
+// (lower bounds where not exact). Writes the stats listed above.
+void improve(const Instance& instance, DistanceTables& tables, const std::vector<int>& distances,
+             const SolveOptions& options, double first_ms, const StarPort* star,
+             std::vector<Config>& plan, Stats& stats);
 
 long long sum_of_costs(const std::vector<Config>& plan, const Config& goals);
 

@@ -39,7 +39,8 @@ Result Search::solved(std::int32_t goal) {
   const StarPort port{[this](long long budget, long long best) { return star_search(budget, best); },
                       [this] { return open_.empty(); }};
   Stats extra;
-  improve(*instance_, dist_, *options_, first_ms, star_on_ ? &port : nullptr, plan, extra);
+  improve(*instance_, dist_, setup_.start_distances(), *options_, first_ms,
+          star_on_ ? &port : nullptr, plan, extra);
   extra.set("star_rewirings", star_.rewirings());
   Result result = finish(SolveStatus::kSolved, std::move(plan));
   for (const auto& [key, value] : extra.entries()) result.stats.set(key, value);
@@ -48,7 +49,7 @@ Result Search::solved(std::int32_t goal) {
 
 Result Search::adopt(std::vector<Config> plan, double first_ms) {
   Stats extra;
-  improve(*instance_, dist_, *options_, first_ms, nullptr, plan, extra);
+  improve(*instance_, dist_, setup_.start_distances(), *options_, first_ms, nullptr, plan, extra);
   Result result = finish(SolveStatus::kSolved, std::move(plan));
   for (const auto& [key, value] : extra.entries()) result.stats.set(key, value);
   return result;

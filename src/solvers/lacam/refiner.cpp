@@ -25,7 +25,7 @@ std::vector<NeighborhoodKind> refinement_kinds(bool blockers) {
 }  // namespace
 
 Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamParams& params,
-                 std::uint64_t seed)
+                 std::uint64_t seed, const std::vector<int>* distances)
     : instance_(instance),
       tables_(tables),
       n_(instance.num_agents()),
@@ -51,7 +51,11 @@ Refiner::Refiner(const Instance& instance, DistanceTables& tables, const LacamPa
       tabu_(instance.num_agents(), 0),
       capped_(instance.num_agents(), 0) {
   selector_.set_min_share(params.refine_kind_share);
-  for (int i = 0; i < n_; ++i) distances_.push_back(tables_.get(i, instance.starts[i]));
+  if (distances != nullptr) {
+    distances_ = *distances;
+  } else {
+    for (int i = 0; i < n_; ++i) distances_.push_back(tables_.get(i, instance.starts[i]));
+  }
 }
 
 void Refiner::commit(int agent, Path path) {

@@ -35,9 +35,11 @@ namespace mawpf::lacam {
 
 class Refiner {
  public:
-  // `tables` are the solver's distance tables (not owned; extended lazily).
+  // `tables` are the solver's distance tables (not owned; extended lazily);
+  // `distances`, when not null, are c*_i (or lower bounds on them) known
+  // already, so that no table is searched before an agent is replanned.
   Refiner(const Instance& instance, DistanceTables& tables, const LacamParams& params,
-          std::uint64_t seed);
+          std::uint64_t seed, const std::vector<int>* distances = nullptr);
 
   // Makes `plan` (a solution, Q_0..Q_k) the current one.
   void load(const std::vector<Config>& plan);

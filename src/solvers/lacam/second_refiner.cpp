@@ -11,8 +11,12 @@ bool second_refiner_applies(const Instance& instance, const SolveOptions& option
 }
 
 SecondRefiner::SecondRefiner(const Instance& instance, const LacamParams& params,
-                             std::uint64_t seed, ChangeLog* log)
-    : instance_(instance), params_(params), seed_(seed), log_(log) {}
+                             std::uint64_t seed, std::vector<int> distances, ChangeLog* log)
+    : instance_(instance),
+      params_(params),
+      seed_(seed),
+      distances_(std::move(distances)),
+      log_(log) {}
 
 SecondRefiner::~SecondRefiner() { join(); }
 
@@ -37,9 +41,11 @@ void SecondRefiner::join() {
 void SecondRefiner::epoch(const Deadline& epoch_end) {
   if (!refiner_) {
     if (!tables_) tables_.emplace(instance_, 0);
-    tables_->warm_up(1, epoch_end);   // resumes where an earlier epoch stopped
-    if (epoch_end.expired()) return;  // the refiner would read unfinished tables
-    refiner_.emplace(instance_, *tables_, params_, seed_);
+    if (!params_.refine_lazy_tables) {
+      tables_->warm_up(1, epoch_end);   // resumes where an earlier epoch stopped
+      if (epoch_end.expired()) return;  // the refiner would read unfinished tables
+    }
+    refiner_.emplace(instance_, *tables_, params_, seed_, &distances_);
     if (log_ != nullptr) {
       refiner_->share(log_, 1);
       refiner_->set_seed_parity(1);

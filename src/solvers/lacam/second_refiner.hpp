@@ -30,8 +30,10 @@ class SecondRefiner {
   // With a `log` (LacamParams::refine_shared), the refiner shares the plan
   // through it as reader 1 and seeds the odd-numbered agents first; adopt()
   // then only gives the plan the log starts from.
+  // `distances`: c*_i (as Refiner's); with LacamParams::refine_lazy_tables
+  // its tables are searched as it needs them, else all before its first step.
   SecondRefiner(const Instance& instance, const LacamParams& params, std::uint64_t seed,
-                ChangeLog* log = nullptr);
+                std::vector<int> distances, ChangeLog* log = nullptr);
   ~SecondRefiner();  // joins a running epoch
   SecondRefiner(const SecondRefiner&) = delete;
   SecondRefiner& operator=(const SecondRefiner&) = delete;
@@ -56,6 +58,7 @@ class SecondRefiner {
   const Instance& instance_;
   const LacamParams params_;
   const std::uint64_t seed_;
+  const std::vector<int> distances_;
   ChangeLog* const log_;  // not owned
   std::optional<DistanceTables> tables_;
   std::optional<Refiner> refiner_;
