@@ -33,14 +33,14 @@ void TableBuilder::run(const std::vector<int>& order, Deadline deadline) {
         done = table->complete_within(until.sooner(1));
       }
       if (!done) {
-        states_[i].store(kFree, std::memory_order_release);  // the caller builds it after all
+        release(i, kFree);  // the caller builds it after all
         break;
       }
       tables_[i] = std::move(table);
       built_.fetch_add(1, std::memory_order_relaxed);
-      states_[i].store(kDone, std::memory_order_release);
+      release(i, kDone);
     } catch (...) {  // std::bad_alloc: the caller builds its own tables
-      states_[i].store(kFree, std::memory_order_release);
+      release(i, kFree);
       break;
     }
   }
@@ -55,8 +55,15 @@ std::shared_ptr<DistanceTable> TableBuilder::take(int agent) {
     }
     if (expected == kDone) return tables_[agent];
     if (expected == kTakenByCaller) return nullptr;
-    std::this_thread::yield();  // kBuilding: a few ms at most
+    // kBuilding: a few ms at most; sleeps until release() (spinning on
+    // sched_yield cost the refiner about a tenth of its time, perf).
+    state.wait(kBuilding, std::memory_order_acquire);
   }
+}
+
+void TableBuilder::release(int agent, State state) {
+  states_[agent].store(state, std::memory_order_release);
+  states_[agent].notify_all();
 }
 
 }  // namespace mawpf::lacam
