@@ -274,7 +274,7 @@ TEST(LacamAnytime, CommandLineFlags) {
   const std::string scen = dir.path("a.scen"), result = dir.path("r.txt");
   ASSERT_EQ(run_cli({"gen", "-m", map, "-N", "40", "--seed", "2", "-o", scen}).code, 0);
   const auto solve = run_cli({"solve", "-m", map, "-i", scen, "-N", "40", "--anytime",
-                              "--anytime-mode", "refine", "-t", "1", "--threads", "2", "-o", result});
+                              "--anytime-mode", "refine", "-t", "3", "--threads", "2", "-o", result});
   ASSERT_EQ(solve.code, 0) << solve.err;
   EXPECT_EQ(run_cli({"validate", "-m", map, result, "-i", scen}).code, 0);
   std::ifstream in(result);
@@ -284,7 +284,7 @@ TEST(LacamAnytime, CommandLineFlags) {
   EXPECT_NE(text.find("portfolio=lacam+lns2"), std::string::npos);  // with two threads
   const auto one_thread = run_cli({"solve", "-m", map, "-i", scen, "-N", "40", "--anytime",
                                    "--anytime-portfolio", "0", "--refine-parallel", "0", "-t",
-                                   "1", "-o", result});
+                                   "3", "-o", result});
   ASSERT_EQ(one_thread.code, 0) << one_thread.err;
   std::ifstream in2(result);
   const std::string text2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());

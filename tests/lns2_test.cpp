@@ -327,12 +327,16 @@ TEST(Lns2, RefineNeverWorsensSoc) {
     expect_valid_solution(instance, plain);
     SolveOptions o = lns_options(60000, 2, "adaptive", true);
     o.params.lns2.max_iterations = static_cast<int>(stat(plain, "lns_iterations")) + 150;
+    // Each run its own deadline, far beyond its iterations (one run took
+    // over a minute under ThreadSanitizer at -j 2): a run cut short by the
+    // clock would not be the one to compare.
+    o.deadline = Deadline(600000);
     const Result refined = lns2::solve(instance, o);
     expect_valid_solution(instance, refined);
     EXPECT_EQ(stat(refined, "first_solution_soc"), soc(instance, plain));
     EXPECT_LE(soc(instance, refined), soc(instance, plain));
     EXPECT_GT(stat(refined, "refine_iterations"), 0);
-    o.deadline = Deadline(60000);  // its own: the runs above may take long (sanitizers)
+    o.deadline = Deadline(600000);
     const Result again = lns2::solve(instance, o);  // a fixed iteration count is reproducible
     EXPECT_EQ(again.plan, refined.plan);
   }

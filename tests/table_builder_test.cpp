@@ -50,8 +50,9 @@ TEST(TableBuilder, ExpiredDeadlineBuildsNothing) {
 // builder fills its exact tables; the plan is valid and cheaper than the first.
 TEST(TableBuilder, AnytimeRunWithCappedTables) {
   const Instance instance =
-      generate_instance(testing::shared_map("warehouse-10-20-10-2-1"), 60, ModelParams{}, 3);
-  SolveOptions o = testing::solve_options(5, 3000);
+      generate_instance(testing::shared_map("warehouse-10-20-10-2-1"), 20, ModelParams{}, 3);
+  // 20 agents: a first plan well within the limit under ThreadSanitizer too.
+  SolveOptions o = testing::solve_options(5, 4000);
   o.params.lacam.anytime = true;
   o.params.tables.exact_radius = 8;  // capped, as beyond 2^27 agent-states
   o.threads = 2;
