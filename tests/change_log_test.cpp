@@ -2,15 +2,12 @@
 // plan through it (lacam --anytime --refine-shared, the default on two threads).
 #include <gtest/gtest.h>
 
-#include <numeric>
 #include <thread>
 
-#include "mawpf/io/scenario.hpp"
-#include "mawpf/solvers/lacam.hpp"
 #include "mawpf/validate/validator.hpp"
+#include "refiner_fixtures.hpp"
 #include "solvers/lacam/change_log.hpp"
 #include "solvers/lacam/refiner.hpp"
-#include "test_util.hpp"
 
 namespace mawpf {
 namespace {
@@ -52,39 +49,41 @@ TEST(ChangeLog, RejectedChangeIsNotAppended) {
   EXPECT_EQ(log.size(), 1u);
 }
 
-struct Shared {
-  Instance instance;
-  std::vector<Config> first;
+using testing::crowded;
+using testing::plan_soc;
+using testing::Solved;
+
+// Two refiners (seeds 1 and 2, no annealing: the current plan is always the
+// best one) on copies of `s.first`, sharing one log as readers 0 and 1.
+struct SharedPair {
+  explicit SharedPair(const Solved& s)
+      : tables_a(s.instance),
+        tables_b(s.instance),
+        a(s.instance, tables_a, no_anneal(), 1),
+        b(s.instance, tables_b, no_anneal(), 2) {
+    a.load(s.first);
+    b.load(s.first);
+    a.share(&log, 0);
+    b.share(&log, 1);
+  }
+  static LacamParams no_anneal() {
+    LacamParams params;
+    params.refine_anneal = 0;
+    return params;
+  }
+  DistanceTables tables_a, tables_b;
+  lacam::Refiner a, b;
+  lacam::ChangeLog log{2};
 };
-
-Shared crowded() {
-  Shared s{generate_instance(testing::shared_map("empty-32-32"), 120, ModelParams{}, 7), {}};
-  const Result r = lacam::solve(s.instance, testing::solve_options(7, 60000));
-  EXPECT_EQ(r.status, SolveStatus::kSolved);
-  s.first = r.plan;
-  return s;
-}
-
-long long plan_soc(const Instance& instance, const std::vector<Config>& plan) {
-  const std::vector<int> costs = agent_costs(plan, instance.goals);
-  return std::accumulate(costs.begin(), costs.end(), 0LL);
-}
 
 // Two refiners on one log, stepped in turn: after both caught up they hold
 // the same plan, valid, cheaper than the first, and each one's SoC is its
 // plan's. Without annealing the current plan is always the best one.
 TEST(SharedRefiners, InTurnBothEndWithTheSameValidPlan) {
-  const Shared s = crowded();
+  const Solved s = crowded();
   const Deadline deadline(60000);
-  LacamParams params;
-  params.refine_anneal = 0;
-  DistanceTables tables_a(s.instance), tables_b(s.instance);
-  lacam::Refiner a(s.instance, tables_a, params, 1), b(s.instance, tables_b, params, 2);
-  lacam::ChangeLog log(2);
-  a.load(s.first);
-  b.load(s.first);
-  a.share(&log, 0);
-  b.share(&log, 1);
+  SharedPair pair(s);
+  lacam::Refiner &a = pair.a, &b = pair.b;
   a.set_seed_parity(0);
   b.set_seed_parity(1);
   for (int k = 0; k < 300; ++k) {
@@ -108,17 +107,10 @@ TEST(SharedRefiners, InTurnBothEndWithTheSameValidPlan) {
 // both plans stay valid. (A refiner whose gain was dropped may hold a best
 // plan of its own, so the two best plans need not be the same.)
 TEST(SharedRefiners, ConcurrentRefinersKeepOneValidPlan) {
-  const Shared s = crowded();
+  const Solved s = crowded();
   const Deadline deadline(60000);
-  LacamParams params;
-  params.refine_anneal = 0;
-  DistanceTables tables_a(s.instance), tables_b(s.instance);
-  lacam::Refiner a(s.instance, tables_a, params, 1), b(s.instance, tables_b, params, 2);
-  lacam::ChangeLog log(2);
-  a.load(s.first);
-  b.load(s.first);
-  a.share(&log, 0);
-  b.share(&log, 1);
+  SharedPair pair(s);
+  lacam::Refiner &a = pair.a, &b = pair.b;
   const auto refine = [&](lacam::Refiner& r) {
     for (int k = 0; k < 400 && !r.optimal(); ++k) r.step(deadline);
   };

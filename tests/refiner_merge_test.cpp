@@ -1,39 +1,21 @@
 // Refiner::merge and the second refiner (lacam --anytime on two threads).
 #include <gtest/gtest.h>
 
-#include <numeric>
-
-#include "mawpf/io/scenario.hpp"
-#include "mawpf/solvers/lacam.hpp"
 #include "mawpf/validate/validator.hpp"
+#include "refiner_fixtures.hpp"
 #include "solvers/lacam/refiner.hpp"
 #include "solvers/lacam/second_refiner.hpp"
-#include "test_util.hpp"
 
 namespace mawpf {
 namespace {
 
-long long plan_soc(const Instance& instance, const std::vector<Config>& plan) {
-  const std::vector<int> costs = agent_costs(plan, instance.goals);
-  return std::accumulate(costs.begin(), costs.end(), 0LL);
-}
+using testing::crowded;
+using testing::plan_soc;
+using testing::Solved;
 
 void expect_valid_plan(const Instance& instance, const std::vector<Config>& plan) {
   const ValidationReport report = validate_plan(instance, plan);
   EXPECT_TRUE(report.valid()) << report.violation->message;
-}
-
-struct Solved {
-  Instance instance;
-  std::vector<Config> first;  // LaCAM's first plan
-};
-
-Solved crowded() {
-  Solved s{generate_instance(testing::shared_map("empty-32-32"), 120, ModelParams{}, 7), {}};
-  const Result r = lacam::solve(s.instance, testing::solve_options(7, 60000));
-  EXPECT_EQ(r.status, SolveStatus::kSolved);
-  s.first = r.plan;
-  return s;
 }
 
 // Two refiners improve copies of one plan with different seeds; merging one's

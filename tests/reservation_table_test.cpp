@@ -19,6 +19,13 @@ Grid corridor(int width) {
                    "corridor.map");
 }
 
+// 256 x 256 free cells (65,536): only the first 16 steps fit the dense array.
+Grid open256() {
+  std::string text = "type octile\nheight 256\nwidth 256\nmap\n";
+  for (int y = 0; y < 256; ++y) text += std::string(256, '.') + "\n";
+  return parse_map(text, "open256.map");
+}
+
 AgentState st(int cell, std::uint8_t heading, std::uint8_t speed) { return AgentState{cell, heading, speed}; }
 
 ModelParams params(FollowerMode mode) {
@@ -179,9 +186,7 @@ TEST(ReservationTable, CountsEveryConflictingCellOfAFastMove) {
 // a path crossing that boundary is reserved, queried and removed the same
 // on both sides of it.
 TEST(ReservationTable, DenseAndHashedStepsAgree) {
-  std::string text = "type octile\nheight 256\nwidth 256\nmap\n";
-  for (int y = 0; y < 256; ++y) text += std::string(256, '.') + "\n";
-  const Grid grid = parse_map(text, "open256.map");
+  const Grid grid = open256();
   MotionModel model(grid, params(FollowerMode::kForbid));
   ReservationTable table(model);
   ASSERT_EQ(table.dense_steps(), 16);
@@ -216,9 +221,7 @@ TEST(ReservationTable, DenseAndHashedStepsAgree) {
 // A cell's last use is found again when the latest slot goes, whether the
 // one before it is a sparse step or a dense one.
 TEST(ReservationTable, LastUseFallsBackAcrossSparseAndDenseSteps) {
-  std::string text = "type octile\nheight 256\nwidth 256\nmap\n";
-  for (int y = 0; y < 256; ++y) text += std::string(256, '.') + "\n";
-  const Grid grid = parse_map(text, "open256.map");
+  const Grid grid = open256();
   MotionModel model(grid, params(FollowerMode::kForbid));
   ReservationTable table(model);
   ASSERT_EQ(table.dense_steps(), 16);

@@ -1,10 +1,21 @@
 #include "mawpf/search/reservation_table.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <cstring>
+#include <iterator>
 
 namespace mawpf {
+
+namespace {
+
+// The first entry of a cell's step-sorted line at step t or later.
+template <class Line>
+auto first_at_or_after(Line& line, int t) {
+  return std::lower_bound(line.begin(), line.end(), t,
+                          [](const auto& entry, int step) { return entry.t < step; });
+}
+
+}  // namespace
 
 ReservationTable::ReservationTable(const MotionModel& model)
     : model_(&model),
@@ -42,8 +53,7 @@ const ReservationTable::CellSlots* ReservationTable::find(int t, int cell) const
   }
   if (timelines_.empty()) return nullptr;
   const std::vector<TimedSlots>& line = timelines_[cell];
-  const auto it = std::lower_bound(line.begin(), line.end(), t,
-                                   [](const TimedSlots& e, int step) { return e.t < step; });
+  const auto it = first_at_or_after(line, t);
   return it != line.end() && it->t == t ? &it->slots : nullptr;
 }
 
@@ -51,8 +61,7 @@ ReservationTable::CellSlots& ReservationTable::slot_for_update(int t, int cell) 
   if (t >= dense_steps_) {
     if (timelines_.empty()) timelines_.resize(static_cast<std::size_t>(num_cells_));
     std::vector<TimedSlots>& line = timelines_[cell];
-    auto it = std::lower_bound(line.begin(), line.end(), t,
-                               [](const TimedSlots& e, int step) { return e.t < step; });
+    auto it = first_at_or_after(line, t);
     if (it == line.end() || it->t != t) {
       it = line.insert(it, TimedSlots{t, CellSlots{}});
       ++sparse_entries_;
@@ -91,8 +100,7 @@ void ReservationTable::update_slot(int agent, int t, int cell, bool claimed, int
 
 void ReservationTable::erase_sparse(int t, int cell) {
   std::vector<TimedSlots>& line = timelines_[cell];
-  const auto it = std::lower_bound(line.begin(), line.end(), t,
-                                   [](const TimedSlots& e, int step) { return e.t < step; });
+  const auto it = first_at_or_after(line, t);
   if (it == line.end() || it->t != t) return;
   line.erase(it);
   --sparse_entries_;
@@ -102,8 +110,7 @@ int ReservationTable::previous_use(int cell, int t) const {
   // Every sparse step lies above every dense one.
   if (!timelines_.empty()) {
     const std::vector<TimedSlots>& line = timelines_[cell];
-    const auto it = std::lower_bound(line.begin(), line.end(), t,
-                                     [](const TimedSlots& e, int step) { return e.t < step; });
+    const auto it = first_at_or_after(line, t);
     if (it != line.begin()) return std::prev(it)->t;
   }
   int s = std::min(t, dense_steps_) - 1;

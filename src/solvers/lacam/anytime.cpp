@@ -120,23 +120,23 @@ class AnytimeLoop {
 
 void AnytimeLoop::make_refiners(DistanceTables& tables) {
   DistanceTables* refine_tables = &tables;
+  const bool second = second_refiner_applies(instance_, options_);
   if (tables.exact_radius() > 0 &&
       agent_states(instance_) <= options_.params.tables.refine_exact_work) {
     exact_tables_ = std::make_unique<DistanceTables>(instance_, 0);
     if (!params_.refine_lazy_tables) {
       exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
-    } else if (params_.refine_table_builder && options_.threads >= 2 && by_time_ &&
-               !second_refiner_applies(instance_, options_)) {
+    } else if (params_.refine_table_builder && options_.threads >= 2 && by_time_ && !second) {
       start_builder();
     }
     refine_tables = &*exact_tables_;
   }
-  // A warm-up cut short by the deadline leaves tables unfinished, and the
-  // refiner reads every agent's c*_i when it is made: past the deadline.
+  // A warm-up cut short by the deadline leaves tables unfinished, which the
+  // refiner's first searches would finish past the deadline.
   if (deadline_.expired()) return;
   refiner_ = std::make_unique<Refiner>(instance_, *refine_tables, params_, options_.seed, &distances_);
   refiner_->load(plan_);
-  if (second_refiner_applies(instance_, options_)) {
+  if (second) {
     if (params_.refine_shared) {
       log_ = std::make_unique<ChangeLog>(2);
       refiner_->share(log_.get(), 0);

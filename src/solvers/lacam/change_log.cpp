@@ -25,14 +25,14 @@ void ChangeLog::catch_up(int reader, const Visit& visit) {
 }
 
 bool ChangeLog::publish(int reader, const Visit& visit, const std::function<bool()>& still_fits,
-                        const PlanChange& change) {
+                        PlanChange&& change) {
   const std::lock_guard<std::mutex> lock(mutex_);
   visit_new(reader, visit);
   if (!still_fits()) {
     trim();
     return false;
   }
-  changes_.push_back(change);
+  changes_.push_back(std::move(change));
   ++cursors_[static_cast<std::size_t>(reader)];  // its own change: applied already
   trim();
   return true;

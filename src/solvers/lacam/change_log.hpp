@@ -36,9 +36,10 @@ class ChangeLog {
   void catch_up(int reader, const Visit& visit);
   // Under one lock: catch_up(reader, visit), then, when `still_fits()` says
   // the change can go after those, appends it (the reader has it already).
-  // Returns whether it was appended.
+  // Returns whether it was appended. `change` is moved from only after
+  // still_fits() ran, so that may read it.
   bool publish(int reader, const Visit& visit, const std::function<bool()>& still_fits,
-               const PlanChange& change);
+               PlanChange&& change);
 
   std::size_t size() const;  // changes appended in all
 

@@ -63,15 +63,19 @@ void Refiner::commit(int agent, Path path) {
   pool_.set_path(agent, std::move(path));
 }
 
+Path Refiner::path_of(const std::vector<Config>& plan, int agent, int cost) {
+  Path path;
+  for (int t = 0; t <= cost; ++t) path.push_back(plan[t][agent]);
+  return path;
+}
+
 void Refiner::load(const std::vector<Config>& plan) {
   table_.clear();
   costs_ = agent_costs(plan, instance_.goals);
   soc_ = 0;
   for (int i = 0; i < n_; ++i) {
-    Path path;
-    for (int t = 0; t <= costs_[i]; ++t) path.push_back(plan[t][i]);
     soc_ += costs_[i];
-    commit(i, std::move(path));
+    commit(i, path_of(plan, i, costs_[i]));
   }
   best_soc_ = soc_;
   at_best_ = true;
@@ -131,7 +135,7 @@ long long Refiner::merge(const std::vector<Config>& other) {
   std::vector<Path> paths(n_);
   std::vector<int> differing, cheaper;
   for (int i = 0; i < n_; ++i) {
-    for (int t = 0; t <= other_costs[i]; ++t) paths[i].push_back(other[t][i]);
+    paths[i] = path_of(other, i, other_costs[i]);
     if (paths[i] == pool_.path(i)) continue;
     differing.push_back(i);
     if (other_costs[i] < costs_[i]) cheaper.push_back(i);

@@ -106,6 +106,8 @@ class Refiner {
   static constexpr int kHugeDelay = 1000;
   static constexpr int kCapGrowthSteps = 3;
   void commit(int agent, Path path);
+  // Agent `agent`'s states Q_0..Q_cost of `plan`.
+  static Path path_of(const std::vector<Config>& plan, int agent, int cost);
   bool try_paths(const std::vector<int>& agents, const std::vector<Path>& paths);
   bool publish(const std::vector<int>& agents, const std::vector<Path>& old_paths);
   void apply_change(const std::vector<int>& agents, const std::vector<Path>& paths);

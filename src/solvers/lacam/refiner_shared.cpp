@@ -91,7 +91,8 @@ bool Refiner::publish(const std::vector<int>& agents, const std::vector<Path>& o
     apply_change(agents, mine.paths);
     return true;
   };
-  return log_->publish(reader_, visit, still_fits, mine);
+  // still_fits reads `mine` before the log moves it in.
+  return log_->publish(reader_, visit, still_fits, std::move(mine));
 }
 
 void Refiner::replace_plan(const std::vector<Config>& plan) {
@@ -103,13 +104,13 @@ void Refiner::replace_plan(const std::vector<Config>& plan) {
   PlanChange all;
   for (int i = 0; i < n_; ++i) {
     all.agents.push_back(i);
-    all.paths.emplace_back();
-    for (int t = 0; t <= costs[i]; ++t) all.paths.back().push_back(plan[t][i]);
+    all.paths.push_back(path_of(plan, i, costs[i]));
   }
   const ChangeLog::Visit visit = [this](const PlanChange& change) {
     apply_change(change.agents, change.paths);
   };
-  log_->publish(reader_, visit, [&] { apply_change(all.agents, all.paths); return true; }, all);
+  log_->publish(reader_, visit, [&] { apply_change(all.agents, all.paths); return true; },
+                std::move(all));
   best_soc_ = soc_;  // as load(): the new plan is the best one
   at_best_ = true;
   best_paths_.clear();

@@ -19,8 +19,7 @@ void TableBuilder::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-void TableBuilder::run(const std::vector<int>& order, Deadline deadline) {
-  const Deadline& until = deadline;
+void TableBuilder::run(const std::vector<int>& order, Deadline until) {
   for (int i : order) {
     if (stop_.load(std::memory_order_relaxed) || until.expired()) break;
     int expected = kFree;

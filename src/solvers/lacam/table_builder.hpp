@@ -36,7 +36,7 @@ class TableBuilder {
 
  private:
   enum State : int { kFree = 0, kBuilding = 1, kTakenByCaller = 2, kDone = 3 };
-  void run(const std::vector<int>& order, Deadline deadline);
+  void run(const std::vector<int>& order, Deadline until);
   void release(int agent, State state);  // ends kBuilding, waking a waiting take()
 
   const Instance& instance_;
