@@ -138,6 +138,63 @@ TEST(DistanceTable, CappedGoalStateTableIsExactUpToItsRadius) {
   }
 }
 
+// The refiner's capped tables (FarEstimate::kLowerBound): exact up to R and,
+// beyond it, a lower bound on the exact distance (admissible for A*) that is
+// at least R + 1; unreachable states stay unreachable.
+TEST(DistanceTable, CappedTableWithKinematicBoundIsAdmissible) {
+  for (const char* map : {"random-32-32-20", "warehouse-10-20-10-2-1"}) {
+    const Instance instance = generate_instance(testing::shared_map(map), 4, ModelParams{}, 3);
+    const MotionModel& m = *instance.model;
+    DistanceTables bounded(instance, 6, FarEstimate::kLowerBound), ordered(instance, 6);
+    for (int a = 0; a < instance.num_agents(); ++a) {
+      DistanceTable exact(m, instance.goals[a]);
+      exact.complete();
+      int far = 0, differs = 0;
+      for (std::uint32_t i = 0; i < m.num_states(); ++i) {
+        const int d = exact.get_index(i), b = bounded.agent(a).get_index(i);
+        if (d <= 6 || d == DistanceTable::kUnreachable) {
+          EXPECT_EQ(b, d) << map << " agent " << a << " state " << i;
+          continue;
+        }
+        EXPECT_GE(b, 7) << map << " agent " << a << " state " << i;
+        EXPECT_LE(b, d) << map << " agent " << a << " state " << i;
+        ++far;
+        differs += b != ordered.agent(a).get_index(i);
+      }
+      EXPECT_GT(far, 0);
+      EXPECT_GT(differs, 0);  // not PIBT's estimate
+    }
+  }
+}
+
+// With a readiness probe, an agent's table is its own until the provider has
+// one ready, and the provider's from then on.
+TEST(DistanceTable, ProviderTablesReplaceOwnOnesWhenReady) {
+  const Instance instance = generate_instance(testing::shared_map("random-32-32-20"), 3, ModelParams{}, 5);
+  DistanceTables tables(instance, 4, FarEstimate::kLowerBound);
+  std::vector<char> ready(3, 0);
+  std::vector<std::shared_ptr<DistanceTable>> built(3);
+  int asked = 0;
+  tables.set_provider(
+      [&](int i) {
+        ++asked;
+        return built[i];
+      },
+      [&](int i) { return ready[i] != 0; });
+  DistanceTable exact(*instance.model, instance.goals[1]);
+  DistanceTable* own = &tables.agent(1);
+  EXPECT_LE(own->get(instance.starts[0]), exact.get(instance.starts[0]));
+  EXPECT_EQ(asked, 0);  // not ready: not asked (no wait)
+  EXPECT_EQ(&tables.agent(1), own);
+  built[1] = std::make_shared<DistanceTable>(*instance.model, instance.goals[1]);
+  ready[1] = 1;
+  EXPECT_EQ(&tables.agent(1), built[1].get());
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(&tables.agent(1), built[1].get());
+  EXPECT_EQ(asked, 1);  // taken once
+  EXPECT_EQ(tables.get(1, instance.starts[0]), exact.get(instance.starts[0]));
+}
+
 TEST(DistanceTable, TablesPerAgentGiveTheLowerBound) {
   auto grid = inline_map(".....\n.....");
   Instance instance = make_instance(grid, ModelParams{}, {at(*grid, 0, 0, 0, 0), at(*grid, 4, 1, 4, 0)},

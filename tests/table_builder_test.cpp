@@ -64,5 +64,22 @@ TEST(TableBuilder, AnytimeRunWithCappedTables) {
   EXPECT_LE(testing::soc(instance, r), testing::stat(r, "first_solution_soc"));
 }
 
+// The same with the refiner waiting for (or building) the exact tables
+// instead of searching with bound tables until they come (the ablation).
+TEST(TableBuilder, AnytimeRunWithoutBoundTables) {
+  const Instance instance =
+      generate_instance(testing::shared_map("warehouse-10-20-10-2-1"), 20, ModelParams{}, 3);
+  SolveOptions o = testing::solve_options(5, 4000);
+  o.params.lacam.anytime = true;
+  o.params.tables.exact_radius = 8;
+  o.threads = 2;
+  o.params.lacam.parallel_refine = false;
+  o.params.lacam.refine_bound_tables = false;
+  const Result r = lacam::solve(instance, o);
+  testing::expect_solved_and_valid(instance, r);
+  EXPECT_GT(testing::stat(r, "refine_iterations"), 0);
+  EXPECT_LE(testing::soc(instance, r), testing::stat(r, "first_solution_soc"));
+}
+
 }  // namespace
 }  // namespace mawpf

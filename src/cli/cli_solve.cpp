@@ -139,6 +139,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   anytime_option(app.add_option("--refine-table-builder", f.params.lacam.refine_table_builder,
                                 "lacam --anytime: with --refine-lazy-tables, a second thread builds those tables "
                                 "(1) or the refiner builds each as it needs it (0)")->transform(strict_switch()));
+  anytime_option(app.add_option("--refine-bound-tables", f.params.lacam.refine_bound_tables,
+                                "lacam --anytime: with --refine-table-builder, an agent whose exact table is not built "
+                                "yet is searched with a capped table and a kinematic bound beyond (1), or its table "
+                                "is built or waited for (0)")->transform(strict_switch()));
   anytime_option(app.add_option("--refine-busy-share", f.params.lacam.refine_busy_share,
                                 "lacam --anytime: pause the second refiner after an epoch in which the main thread "
                                 "got less than this share of a core (0: never)")

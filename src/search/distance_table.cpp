@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <new>
 
+#include "mawpf/search/kinematic_bound.hpp"
 #include "search/index_threads.hpp"
 
 namespace mawpf {
@@ -174,6 +175,10 @@ std::uint16_t DistanceTable::estimate(std::uint32_t index) const {
   if (dc == kUnreachable) return kUnreachable;
   const AgentState s = model_->state_at(index);
   if (s.speed > 0 && !model_->stop_path_is_free(s)) return kUnreachable;
+  if (far_bound_ != nullptr) {  // not labelled within R: at least R + 1 steps
+    const int bound = std::max(radius_ + 1, (*far_bound_)(s, dc, goal_));
+    return static_cast<std::uint16_t>(std::min(bound, kUnreachable - 1));
+  }
   int rank = 2;
   if (model_->is_cardinal(s.heading)) {
     const int dir = model_->params().direction(s.heading);
@@ -225,14 +230,37 @@ int resolve_exact_radius(int requested, const MotionModel& model, int agents, st
   return agent_states(model, agents) > auto_work ? auto_radius : 0;
 }
 
-DistanceTables::DistanceTables(const Instance& instance, int exact_radius)
-    : instance_(&instance), radius_(std::max(exact_radius, 0)), tables_(instance.num_agents()) {}
+DistanceTables::DistanceTables(const Instance& instance, int exact_radius, FarEstimate far)
+    : instance_(&instance), radius_(std::max(exact_radius, 0)), tables_(instance.num_agents()) {
+  if (far == FarEstimate::kLowerBound) far_bound_ = std::make_shared<KinematicBound>(*instance.model);
+}
 
 std::shared_ptr<DistanceTable> DistanceTables::make(int i) const {
-  return std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i], radius_);
+  auto table = std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i], radius_);
+  table->set_far_bound(far_bound_.get());
+  return table;
+}
+
+void DistanceTables::set_provider(Provider provider, ReadyProbe ready) {
+  provider_ = std::move(provider);
+  ready_ = std::move(ready);
+  own_.assign(ready_ ? tables_.size() : 0, 0);
 }
 
 DistanceTable& DistanceTables::agent(int i) {
+  if (ready_) {
+    if ((!tables_[i] || own_[i]) && ready_(i)) {
+      if (auto table = provider_(i)) {
+        tables_[i] = std::move(table);
+        own_[i] = 0;
+      }
+    }
+    if (!tables_[i]) {
+      tables_[i] = make(i);
+      own_[i] = 1;
+    }
+    return *tables_[i];
+  }
   if (!tables_[i] && provider_) tables_[i] = provider_(i);
   if (!tables_[i]) tables_[i] = make(i);
   return *tables_[i];

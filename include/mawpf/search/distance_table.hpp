@@ -26,6 +26,8 @@
 
 namespace mawpf {
 
+class KinematicBound;
+
 class DistanceTable {
  public:
   static constexpr std::uint16_t kUnreachable = 0xFFFF;
@@ -68,6 +70,12 @@ class DistanceTable {
   bool is_complete() const { return frontier_.empty(); }
   // True when some distances are estimates (exact_radius reached).
   bool is_capped() const { return capped_; }
+  // Beyond the exact radius, `bound(s, cell distance, goal)` (at least R + 1)
+  // instead of PIBT's estimate: an admissible lower bound, for A* (not
+  // owned; tables of a goal state only, as the bound needs the goal heading).
+  // The estimate keeps an agent's candidates in a strict order but is not a
+  // bound (3 units per cell where a cell may cost half a step).
+  void set_far_bound(const KinematicBound* bound) { far_bound_ = bound; }
   // True when `s`'s distance is known exactly already (labelled by the search).
   bool labelled(const AgentState& s) const;
   // 4-connected cell distances to the goal cell per passable index, kept by
@@ -117,6 +125,7 @@ class DistanceTable {
   bool capped_ = false;
   int far_offset_ = 0;
   CellDistances cell_dist_;
+  const KinematicBound* far_bound_ = nullptr;
 };
 
 // The exact radius a run uses: `requested` when >= 0; else (auto) 0 (exact
@@ -130,11 +139,18 @@ int resolve_exact_radius(int requested, const MotionModel& model, int agents, st
 // distances but not the tables (scenario generation, the result's soc_lb).
 std::vector<int> start_distances_low_memory(const Instance& instance, int threads);
 
+// What a capped table answers beyond its exact radius.
+enum class FarEstimate {
+  kOrder,       // PIBT's estimate: candidates in a strict order
+  kLowerBound,  // KinematicBound: admissible, for A*
+};
+
 // One lazily created table per agent of an instance.
 class DistanceTables {
  public:
   // `exact_radius` as for DistanceTable (0: exact tables).
-  explicit DistanceTables(const Instance& instance, int exact_radius = 0);
+  explicit DistanceTables(const Instance& instance, int exact_radius = 0,
+                          FarEstimate far = FarEstimate::kOrder);
   int exact_radius() const { return radius_; }
   DistanceTable& agent(int i);
   // Makes agent i use `table` (shared, e.g. one table per lifelong task cell)
@@ -143,8 +159,13 @@ class DistanceTables {
   // Where agent(i) takes a table it does not have yet: `provider(i)` when set
   // (a table built elsewhere, e.g. on another thread), else, or when that
   // returns null, a new one of its own.
+  // With `ready`, the provider is asked only once ready(i) says it has agent
+  // i's table (no wait); until then agent(i) is a table of its own (e.g.
+  // capped, with a lower bound beyond), replaced by the provider's as soon as
+  // it is ready. References from agent(i) are then valid until the next call.
   using Provider = std::function<std::shared_ptr<DistanceTable>(int)>;
-  void set_provider(Provider provider) { provider_ = std::move(provider); }
+  using ReadyProbe = std::function<bool(int)>;
+  void set_provider(Provider provider, ReadyProbe ready = {});
   std::uint16_t get(int i, const AgentState& s) { return agent(i).get(s); }
   // c*_i for every agent (from its start); kUnreachable entries mean no path.
   std::vector<int> start_distances();
@@ -165,8 +186,11 @@ class DistanceTables {
 
   const Instance* instance_;
   int radius_ = 0;
+  std::shared_ptr<const KinematicBound> far_bound_;  // FarEstimate::kLowerBound
   std::vector<std::shared_ptr<DistanceTable>> tables_;
   Provider provider_;
+  ReadyProbe ready_;
+  std::vector<char> own_;  // with ready_: tables_[i] is its own, not the provider's
 };
 
 }  // namespace mawpf

@@ -148,6 +148,13 @@ struct LacamParams {
   // And, bounded by time on two threads without a second refiner, a thread
   // builds them, most delayed agent first (src/solvers/lacam/table_builder.hpp).
   bool refine_table_builder = true;
+  // And until the builder has an agent's exact table, the refiner's A* uses
+  // a capped one (the run's exact radius, cheap) with KinematicBound beyond
+  // it, instead of building the exact table itself or waiting for the
+  // builder (0: as before). The builder's tables replace those as they come.
+  // At 400 agents on warehouse-20-40-10-2-2 the refiner had waited for the
+  // builder 0.8 s and built a quarter of the tables itself in its first 3 s.
+  bool refine_bound_tables = true;
   // A paired epoch in which the calling thread got less than this share of a
   // core (its CPU time over the epoch's wall time) means that no core was
   // free (another solve on the machine): the second refiner then pauses for

@@ -53,9 +53,9 @@ class AnytimeLoop {
       std::unique_ptr<DistanceTables> tables;
       std::unique_ptr<Refiner> refiner;  // destroyed first: it reads the tables
     };
-    if (refiner_ || exact_tables_) {
+    if (refiner_ || own_tables_) {
       release_in_background(
-          Leftovers{std::move(builder_), std::move(exact_tables_), std::move(refiner_)});
+          Leftovers{std::move(builder_), std::move(own_tables_), std::move(refiner_)});
     }
   }
   AnytimeLoop(const AnytimeLoop&) = delete;
@@ -101,9 +101,10 @@ class AnytimeLoop {
   bool star_done_;
   long long best_;
   std::string curve_;
-  std::unique_ptr<DistanceTables>
-      exact_tables_;  // the refiner's own (TableParams::refine_exact_work)
-  std::unique_ptr<TableBuilder> builder_;  // fills exact_tables_ from the second core
+  // The refiner's own tables (TableParams::refine_exact_work): exact, or with
+  // the builder capped ones with a bound beyond, replaced by its exact ones.
+  std::unique_ptr<DistanceTables> own_tables_;
+  std::unique_ptr<TableBuilder> builder_;  // exact tables from the second core
   std::unique_ptr<Refiner> refiner_;
   std::unique_ptr<ChangeLog> log_;  // the refiners' shared plan (before second_: it outlives it)
   std::optional<SecondRefiner> second_;
@@ -123,13 +124,20 @@ void AnytimeLoop::make_refiners(DistanceTables& tables) {
   const bool second = second_refiner_applies(instance_, options_);
   if (tables.exact_radius() > 0 &&
       agent_states(instance_) <= options_.params.tables.refine_exact_work) {
-    exact_tables_ = std::make_unique<DistanceTables>(instance_, 0);
+    const bool builder = params_.refine_lazy_tables && params_.refine_table_builder &&
+                         options_.threads >= 2 && by_time_ && !second;
+    if (builder && params_.refine_bound_tables) {
+      own_tables_ = std::make_unique<DistanceTables>(instance_, tables.exact_radius(),
+                                                       FarEstimate::kLowerBound);
+    } else {
+      own_tables_ = std::make_unique<DistanceTables>(instance_, 0);
+    }
     if (!params_.refine_lazy_tables) {
-      exact_tables_->warm_up(std::max(1, options_.threads), deadline_);
-    } else if (params_.refine_table_builder && options_.threads >= 2 && by_time_ && !second) {
+      own_tables_->warm_up(std::max(1, options_.threads), deadline_);
+    } else if (builder) {
       start_builder();
     }
-    refine_tables = &*exact_tables_;
+    refine_tables = &*own_tables_;
   }
   // A warm-up cut short by the deadline leaves tables unfinished, which the
   // refiner's first searches would finish past the deadline.
@@ -157,7 +165,10 @@ void AnytimeLoop::start_builder() {
     return costs[a] - distances_[a] > costs[b] - distances_[b];
   });
   builder_ = std::make_unique<TableBuilder>(instance_, std::move(order), deadline_);
-  exact_tables_->set_provider([builder = builder_.get()](int i) { return builder->take(i); });
+  TableBuilder* builder = builder_.get();
+  DistanceTables::ReadyProbe ready;
+  if (params_.refine_bound_tables) ready = [builder](int i) { return builder->ready(i); };
+  own_tables_->set_provider([builder](int i) { return builder->take(i); }, std::move(ready));
 }
 
 void AnytimeLoop::star_round() {

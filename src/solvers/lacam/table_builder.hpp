@@ -32,6 +32,10 @@ class TableBuilder {
   // will: the caller builds its own).
   std::shared_ptr<DistanceTable> take(int agent);
   void stop();  // joins; the tables built so far stay
+  // take(agent) would return a complete table at once.
+  bool ready(int agent) const {
+    return states_[agent].load(std::memory_order_acquire) == kDone;
+  }
   int built() const { return built_.load(std::memory_order_relaxed); }
 
  private:
