@@ -248,21 +248,19 @@ void DistanceTables::set_provider(Provider provider, ReadyProbe ready) {
 }
 
 DistanceTable& DistanceTables::agent(int i) {
-  if (ready_) {
-    if ((!tables_[i] || own_[i]) && ready_(i)) {
-      if (auto table = provider_(i)) {
-        tables_[i] = std::move(table);
-        own_[i] = 0;
-      }
+  // The provider is asked for a missing table or, with a probe (own_ then
+  // has a flag per agent), for one to replace a table of this agent's own.
+  const bool replaceable = !tables_[i] || (!own_.empty() && own_[i]);
+  if (replaceable && provider_ && (!ready_ || ready_(i))) {
+    if (auto table = provider_(i)) {
+      tables_[i] = std::move(table);
+      if (!own_.empty()) own_[i] = 0;
     }
-    if (!tables_[i]) {
-      tables_[i] = make(i);
-      own_[i] = 1;
-    }
-    return *tables_[i];
   }
-  if (!tables_[i] && provider_) tables_[i] = provider_(i);
-  if (!tables_[i]) tables_[i] = make(i);
+  if (!tables_[i]) {
+    tables_[i] = make(i);
+    if (!own_.empty()) own_[i] = 1;
+  }
   return *tables_[i];
 }
 
