@@ -95,6 +95,30 @@ TEST(Lacam, MacroModeSolvesThePocketSwap) {
   expect_valid(instance, lacam::solve(instance, o));
 }
 
+// A node's first expansion commits Q_1..Q_K as one edge: the plan has more
+// steps than the search has nodes, and backtracking unpacks the edges into a
+// valid plan. With K = 1 every plan step is a node of its own.
+TEST(Lacam, CommitsSeveralStepsPerFirstExpansion) {
+  Instance instance = generate_instance(shared_map("warehouse-10-20-10-2-2"), 150, model(), 5);
+  for (const int k : {1, 3}) {
+    SCOPED_TRACE("commit_steps=" + std::to_string(k));
+    SolveOptions o = options(5, 60000);
+    o.params.lacam.commit_steps = k;
+    const Result r = lacam::solve(instance, o);
+    expect_valid(instance, r);
+    ASSERT_EQ(r.status, SolveStatus::kSolved);
+    ASSERT_NE(r.stats.find("hl_nodes"), nullptr);
+    const long long hl_nodes = std::stoll(*r.stats.find("hl_nodes"));
+    const long long makespan = static_cast<long long>(r.plan.size()) - 1;
+    EXPECT_EQ(*r.stats.find("commit_steps"), std::to_string(k));
+    if (k == 1) {
+      EXPECT_GT(hl_nodes, makespan);
+    } else {
+      EXPECT_LT(hl_nodes, makespan);
+    }
+  }
+}
+
 TEST(Lacam, SameSeedSamePlan) {
   Instance instance = generate_instance(shared_map("random-32-32-20"), 60, model(), 8);
   const Result a = lacam::solve(instance, options(4));

@@ -69,6 +69,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   tunable(app.add_option("--pibt-variant", f.pibt_variant, "pibt/lacam: multistep (paper) or classic (one step)")
               ->check(CLI::IsMember({"multistep", "classic"})),
           pibt_like);
+  tunable(app.add_option("--commit-steps", f.params.lacam.commit_steps,
+                         "lacam: configurations Q_1..Q_K of the L generated that a node's first expansion commits "
+                         "(constrained expansions commit Q_1)")
+              ->transform(strict_int(1, 32)),
+          {"lacam"});
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),
        {"lacam"});
   tunable(app.add_option("--restart-patience", f.params.lacam.initial_patience,

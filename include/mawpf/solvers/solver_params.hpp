@@ -78,6 +78,13 @@ PibtParams push_limit_for(PibtParams params, bool lacam);
 
 struct LacamParams {
   bool macro = false;  // commit all L configurations per expansion instead of one
+  // Configurations of the L generated that a node's first (unconstrained)
+  // expansion commits as one edge, Q_1..Q_K (clipped to L); the expansions
+  // under constraints commit Q_1 only, as in the paper. PIBT's paths are
+  // collision-free beyond Q_1, and committing two steps halves the generator
+  // calls on a dense warehouse (docs/decisions.md, "Commit steps"); all L
+  // (--macro) fails, because the stop paths from Q_L may collide.
+  int commit_steps = 2;
   // Work (PIBT calls, deterministic unlike time) without a new node of
   // smaller h before the first restart; it doubles after each restart.
   // About half a second of generator work here (--restart-patience). 150,000

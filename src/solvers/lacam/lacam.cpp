@@ -209,7 +209,10 @@ bool Search::successor(int depth, std::vector<Config>& edge) {
     return true;
   }
   if (!generator_.generate(top_config_, top_order_, constraints_, edge, options_->deadline)) return false;
-  if (!macro_) edge.resize(1);
+  if (!macro_) {
+    const auto commit = static_cast<std::size_t>(std::max(depth == 0 ? options_->params.lacam.commit_steps : 1, 1));
+    edge.resize(std::min(edge.size(), commit));
+  }
   return true;
 }
 
@@ -239,6 +242,9 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   const auto& g = generator_.stats();
   result.stats.set("horizon", static_cast<long long>(generator_.horizon()));
   result.stats.set("macro", static_cast<long long>(macro_ ? 1 : 0));
+  result.stats.set("commit_steps",
+                   static_cast<long long>(macro_ ? generator_.horizon()
+                                                 : std::min(options_->params.lacam.commit_steps, generator_.horizon())));
   result.stats.set("hl_nodes", static_cast<long long>(nodes_.size()));
   result.stats.set("ll_nodes", low_nodes_);
   result.stats.set("generator_calls", g.calls + checks_);
