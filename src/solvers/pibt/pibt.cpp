@@ -41,7 +41,8 @@ Generator::Generator(const Instance& instance, DistanceTables& dist, const PibtP
       fixed_(n_),
       has_fixed_(n_, 0),
       rankings_(n_),
-      touch_head_(static_cast<std::size_t>(instance.grid->num_cells())) {
+      touch_head_(static_cast<std::size_t>(instance.grid->num_cells())),
+      resting_at_(static_cast<std::size_t>(instance.grid->num_cells())) {
   if (params_.sort_k < 1) params_.sort_k = 1;
 }
 
@@ -60,6 +61,7 @@ void Generator::setup(const Config& from, std::span<const Constraint> constraint
       paths_.stop_path(fixed_[i], out.subspan(1));
     } else {
       paths_.stop_path(from[i], out);
+      if (from[i].speed == 0) resting_at_[from[i].cell] = i + 1;
     }
   }
   build_touch_index();
@@ -85,6 +87,7 @@ void Generator::build_touch_index() {
 
 void Generator::teardown(std::span<const Constraint> constraints) {
   reservation_.clear();
+  for (int i = 0; i < n_; ++i) resting_at_[(*from_)[i].cell] = 0;
   for (const auto& [cell, agent] : touch_pairs_) touch_head_[cell] = 0;
   touch_pairs_.clear();
   for (const Constraint& c : constraints) has_fixed_[c.agent] = 0;
@@ -223,7 +226,13 @@ bool Generator::any_free_candidate(int i, const CandidateView& cands, std::size_
       const AgentState prev = root ? (*from_)[i] : cands.state(parent);
       verdict = reservation_.step_collides(depth, prev, cands.state(n)) ? 2 : 1;
     }
-    if (verdict == 1 && depth == horizon_ - 1) return true;
+    if (verdict == 1 && depth == horizon_ - 1) {
+      if (!limits_pushes()) return true;
+      // chosen(i) as scratch: i is not planned while its call runs.
+      const std::span<AgentState> path = chosen(i);
+      for (std::uint32_t at = n, t = horizon_; t-- > 0; at = cands.parent(at)) path[t] = cands.state(at);
+      if (resting_pushes(i, path) <= params_.push_limit) return true;
+    }
   }
   return false;
 }
@@ -233,6 +242,7 @@ bool Generator::try_candidate(int i, const CandidateView& cands, std::uint64_t k
   if (has_fixed_[i] && cands.first(k) != fixed_[i]) return false;
   if (!path_is_free(i, cands, k, memo)) return false;
   cands.path(k, chosen(i));
+  if (limits_pushes() && resting_pushes(i, chosen(i)) > params_.push_limit) return false;
   return commit(i);
 }
 
@@ -351,8 +361,17 @@ bool Generator::pushes_too_much(int i) {
   return weight > params_.push_limit;
 }
 
+int Generator::resting_pushes(int i, std::span<const AgentState> path) const {
+  int weight = 0;
+  reservation_.for_each_cell((*from_)[i], path, [&](int c) {
+    const int j = resting_at_[c] - 1;
+    if (j >= 0 && j != i && !planned_[j] && weight <= params_.push_limit) ++weight;
+  });
+  return weight;
+}
+
 bool Generator::inherit(int i) {
-  if (params_.push_limit > 0 && depth_ > 1 && pushes_too_much(i)) return false;  // auto (-1) is none here
+  if (limits_pushes() && pushes_too_much(i)) return false;  // auto (-1) is none here
   return for_each_blocked(i, [&](int j) { return --subtree_budget_ >= 0 && plan(j); });
 }
 

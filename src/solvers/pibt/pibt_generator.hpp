@@ -25,6 +25,10 @@
 //    in that subtree fails), which bounds the worst case of the undo search.
 //    With PibtParams::push_limit, a nested call does not take a candidate
 //    that pushes more than that (agents to move, counted per step and cell).
+//    The agents at rest that a candidate runs over give a lower bound of
+//    that count without reserving it: a candidate over the limit by that
+//    bound is rejected at once, and the free pass looks for a free candidate
+//    within it (same decisions as reserving and counting, fewer steps).
 //  - A call that has rejected PibtParams::free_pass_after candidates checks
 //    in one pass over its candidate tree whether any candidate is free at
 //    all, and fails at once when none is (same outcome, far fewer tries).
@@ -106,6 +110,13 @@ class Generator {
   template <class Visit>
   bool for_each_blocked(int i, Visit&& visit);
   bool pushes_too_much(int i);
+  // The push limit applies to the active call (a nested one).
+  bool limits_pushes() const { return params_.push_limit > 0 && depth_ > 1; }
+  // A lower bound of the weight pushes_too_much() gives `path` of agent i,
+  // without reserving it: the unplanned agents at rest on its swept cells
+  // (their default path stays there, so every such sweep blocks it), counted
+  // as there; stops counting past the limit.
+  int resting_pushes(int i, std::span<const AgentState> path) const;
   // Appends the sort key of every candidate that can reach the goal: one
   // distance lookup per distinct last state.
   void rank_candidates(DistanceTable& table, const CandidateView& cands, std::uint64_t salt,
@@ -159,6 +170,8 @@ class Generator {
   // first index into touch_pairs_ + 1, 0 = none (zero pages until used).
   ZeroedArray<std::int32_t> touch_head_;
   std::vector<std::pair<std::int32_t, std::int32_t>> touch_pairs_;  // (cell, agent)
+  // Cell -> agent + 1 of the unconstrained agent at rest there (0 = none).
+  ZeroedArray<std::int32_t> resting_at_;
 };
 
 // Dynamic priorities as in PIBT/LaCAM: start at a fractional tie-breaker
