@@ -76,6 +76,38 @@ BENCHMARK_CAPTURE(BM_GeneratorCall, random_64_64_20_200, std::string("random-64-
 BENCHMARK_CAPTURE(BM_GeneratorCall, warehouse_20_40_2000_r16, std::string("warehouse-20-40-10-2-2"), 2000, 16)
     ->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 
+// One generator call as LaCAM makes it (push limit state.range(0), 2 under
+// LaCAM), from the configuration after `steps` steps drawn without a push
+// limit (so every variant and binary times the same one): the dense crowds of issue 12 (2,000 and 10,000 agents on the
+// warehouse, capped tables as the auto rule picks there).
+void BM_GeneratorCallPushLimit(benchmark::State& state, const std::string& map_name, int agents, int steps) {
+  const mawpf::Instance instance = mawpf::generate_instance(map(map_name), agents, mawpf::ModelParams{}, 1);
+  mawpf::DistanceTables dist(instance, 16);
+  dist.warm_up(2, mawpf::Deadline());
+  mawpf::PibtParams params;
+  params.push_limit = 0;  // the same configuration for every variant and binary
+  mawpf::pibt::Generator warmup(instance, dist, params, 1);
+  std::vector<float> priorities = mawpf::pibt::initial_priorities(instance, dist);
+  mawpf::Config q = instance.starts;
+  std::vector<mawpf::Config> out;
+  const mawpf::Deadline forever;
+  for (int step = 0; step < steps; ++step) {
+    if (!warmup.generate(q, mawpf::pibt::priority_order(priorities), {}, out, forever)) break;
+    q = out[0];
+    mawpf::pibt::update_priorities(q, instance.goals, priorities);
+  }
+  params.push_limit = static_cast<int>(state.range(0));
+  mawpf::pibt::Generator generator(instance, dist, params, 1);
+  const std::vector<int> order = mawpf::pibt::priority_order(priorities);
+  for (auto _ : state) benchmark::DoNotOptimize(generator.generate(q, order, {}, out, forever));
+  state.counters["pibt_calls"] = benchmark::Counter(static_cast<double>(generator.stats().pibt_calls),
+                                                    benchmark::Counter::kAvgIterations);
+}
+BENCHMARK_CAPTURE(BM_GeneratorCallPushLimit, warehouse_20_40_2000, std::string("warehouse-20-40-10-2-2"), 2000, 40)
+    ->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GeneratorCallPushLimit, warehouse_20_40_10000, std::string("warehouse-20-40-10-2-2"), 10000, 10)
+    ->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+
 void BM_LacamSolve(benchmark::State& state) {
   const mawpf::Instance instance =
       mawpf::generate_instance(map("random-64-64-20"), 200, mawpf::ModelParams{}, state.range(0));
