@@ -119,6 +119,24 @@ TEST(Lacam, CommitsSeveralStepsPerFirstExpansion) {
   }
 }
 
+// Auto commits one step on maps of width-one aisles (where two lost runs)
+// and two elsewhere; an explicit K is kept.
+TEST(Lacam, CommitStepsAutoIsOneOnWidthOneAisles) {
+  EXPECT_GT(shared_map("warehouse-10-20-10-2-1")->corridor_share(), LacamParams::kCorridorShare);
+  EXPECT_LT(shared_map("warehouse-10-20-10-2-2")->corridor_share(), LacamParams::kCorridorShare);
+  EXPECT_LT(shared_map("room-32-32-4")->corridor_share(), LacamParams::kCorridorShare);
+  EXPECT_DOUBLE_EQ(inline_map("...\n...")->corridor_share(), 0.0);
+  EXPECT_DOUBLE_EQ(inline_map("@.@\n@.@\n@.@")->corridor_share(), 1.0 / 3.0);  // only the middle cell
+  EXPECT_EQ(resolved_commit_steps(-1, 0.43), 1);
+  EXPECT_EQ(resolved_commit_steps(-1, 0.0), 2);
+  EXPECT_EQ(resolved_commit_steps(3, 0.43), 3);
+  Instance instance = generate_instance(shared_map("warehouse-10-20-10-2-1"), 20, model(), 2);
+  const Result r = lacam::solve(instance, options(2));
+  expect_valid(instance, r);
+  ASSERT_NE(r.stats.find("commit_steps"), nullptr);
+  EXPECT_EQ(*r.stats.find("commit_steps"), "1");
+}
+
 TEST(Lacam, SameSeedSamePlan) {
   Instance instance = generate_instance(shared_map("random-32-32-20"), 60, model(), 8);
   const Result a = lacam::solve(instance, options(4));

@@ -120,4 +120,18 @@ Grid parse_map(const std::string& text, const std::string& file) {
 
 Grid load_map(const std::string& path) { return parse_map(read_file_text(path), path); }
 
+double Grid::corridor_share() const {
+  long long passable_cells = 0, corridor = 0;
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      if (!passable(x, y)) continue;
+      ++passable_cells;
+      const bool west = passable(x - 1, y), east = passable(x + 1, y);
+      const bool north = passable(x, y - 1), south = passable(x, y + 1);
+      if ((west && east && !north && !south) || (north && south && !west && !east)) ++corridor;
+    }
+  }
+  return passable_cells == 0 ? 0.0 : static_cast<double>(corridor) / static_cast<double>(passable_cells);
+}
+
 }  // namespace mawpf

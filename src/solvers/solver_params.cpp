@@ -12,6 +12,11 @@ std::optional<PibtVariant> parse_pibt_variant(std::string_view name) {
   return std::nullopt;
 }
 
+int resolved_commit_steps(int commit_steps, double corridor_share) {
+  if (commit_steps > 0) return commit_steps;
+  return corridor_share > LacamParams::kCorridorShare ? 1 : 2;
+}
+
 PibtParams push_limit_for(PibtParams params, bool lacam) {
   if (params.push_limit < 0) params.push_limit = lacam ? 2 : 0;
   return params;

@@ -25,6 +25,10 @@ class Grid {
   // File name as given (used in result files and error messages).
   const std::string& name() const { return name_; }
 
+  // Share of the passable cells that are one-cell corridors: passable only
+  // ahead and behind (west and east, or north and south). About 0.43 on the
+  // width-one warehouses, at most 0.13 on the other benchmark maps.
+  double corridor_share() const;
   // 4-connected component label per cell (-1 for blocked), computed on demand.
   const std::vector<int>& components() const;
 

@@ -75,6 +75,9 @@ std::optional<AnytimeMode> parse_anytime_mode(std::string_view name);
 // `params` with push_limit resolved: auto (-1) becomes 2 for a generator
 // under LaCAM's search (`lacam`) and 0 (none) elsewhere.
 PibtParams push_limit_for(PibtParams params, bool lacam);
+// LacamParams::commit_steps with auto (-1) resolved for a map whose
+// Grid::corridor_share() is `corridor_share`.
+int resolved_commit_steps(int commit_steps, double corridor_share);
 
 struct LacamParams {
   bool macro = false;  // commit all L configurations per expansion instead of one
@@ -83,8 +86,12 @@ struct LacamParams {
   // under constraints commit Q_1 only, as in the paper. PIBT's paths are
   // collision-free beyond Q_1, and committing two steps halves the generator
   // calls on a dense warehouse (docs/decisions.md, "Commit steps"); all L
-  // (--macro) fails, because the stop paths from Q_L may collide.
-  int commit_steps = 2;
+  // (--macro) fails, because the stop paths from Q_L may collide. -1 (auto):
+  // 1 on maps whose passable cells are more than kCorridorShare one-cell
+  // corridors (width-one aisles, where two steps lost runs), else 2
+  // (resolved_commit_steps).
+  int commit_steps = -1;
+  static constexpr double kCorridorShare = 0.25;
   // Work (PIBT calls, deterministic unlike time) without a new node of
   // smaller h before the first restart; it doubles after each restart.
   // About half a second of generator work here (--restart-patience). 150,000

@@ -22,6 +22,7 @@ Search::Search(const Instance& instance, const SolveOptions& options)
       model_(instance.model.get()),
       n_(instance.num_agents()),
       macro_(options.params.lacam.macro),
+      commit_steps_(resolved_commit_steps(options.params.lacam.commit_steps, instance.grid->corridor_share())),
       setup_(instance, options),
       dist_(setup_.tables()),
       generator_(instance, dist_, push_limit_for(options.params.pibt, true), options.seed, &options.deadline),
@@ -210,7 +211,7 @@ bool Search::successor(int depth, std::vector<Config>& edge) {
   }
   if (!generator_.generate(top_config_, top_order_, constraints_, edge, options_->deadline)) return false;
   if (!macro_) {
-    const auto commit = static_cast<std::size_t>(std::max(depth == 0 ? options_->params.lacam.commit_steps : 1, 1));
+    const auto commit = static_cast<std::size_t>(depth == 0 ? commit_steps_ : 1);
     edge.resize(std::min(edge.size(), commit));
   }
   return true;
@@ -243,8 +244,7 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("horizon", static_cast<long long>(generator_.horizon()));
   result.stats.set("macro", static_cast<long long>(macro_ ? 1 : 0));
   result.stats.set("commit_steps",
-                   static_cast<long long>(macro_ ? generator_.horizon()
-                                                 : std::min(options_->params.lacam.commit_steps, generator_.horizon())));
+                   static_cast<long long>(macro_ ? generator_.horizon() : std::min(commit_steps_, generator_.horizon())));
   result.stats.set("hl_nodes", static_cast<long long>(nodes_.size()));
   result.stats.set("ll_nodes", low_nodes_);
   result.stats.set("generator_calls", g.calls + checks_);

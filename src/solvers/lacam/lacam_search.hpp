@@ -95,6 +95,7 @@ class Search {
   const MotionModel* model_;
   int n_;
   bool macro_;
+  int commit_steps_;  // LacamParams::commit_steps resolved for the map
   SolverSetup setup_;
   DistanceTables& dist_;
   pibt::Generator generator_;
