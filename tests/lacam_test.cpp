@@ -120,16 +120,20 @@ TEST(Lacam, CommitsSeveralStepsPerFirstExpansion) {
 }
 
 // Auto commits one step on maps of width-one aisles (where two lost runs)
-// and two elsewhere; an explicit K is kept.
+// and with short horizons, two elsewhere; an explicit K is kept.
 TEST(Lacam, CommitStepsAutoIsOneOnWidthOneAisles) {
   EXPECT_GT(shared_map("warehouse-10-20-10-2-1")->corridor_share(), LacamParams::kCorridorShare);
   EXPECT_LT(shared_map("warehouse-10-20-10-2-2")->corridor_share(), LacamParams::kCorridorShare);
   EXPECT_LT(shared_map("room-32-32-4")->corridor_share(), LacamParams::kCorridorShare);
   EXPECT_DOUBLE_EQ(inline_map("...\n...")->corridor_share(), 0.0);
   EXPECT_DOUBLE_EQ(inline_map("@.@\n@.@\n@.@")->corridor_share(), 1.0 / 3.0);  // only the middle cell
-  EXPECT_EQ(resolved_commit_steps(-1, 0.43), 1);
-  EXPECT_EQ(resolved_commit_steps(-1, 0.0), 2);
-  EXPECT_EQ(resolved_commit_steps(3, 0.43), 3);
+  EXPECT_EQ(resolved_commit_steps(-1, 0.43, 6, 2), 1);
+  EXPECT_EQ(resolved_commit_steps(-1, 0.0, 6, 2), 2);
+  EXPECT_EQ(resolved_commit_steps(-1, 0.0, 5, 2), 2);
+  EXPECT_EQ(resolved_commit_steps(-1, 0.0, 4, 2), 1);  // two steps left: no more than braking takes
+  EXPECT_EQ(resolved_commit_steps(-1, 0.0, 3, 2), 1);
+  EXPECT_EQ(resolved_commit_steps(-1, 0.0, 3, 1), 1);
+  EXPECT_EQ(resolved_commit_steps(3, 0.43, 6, 2), 3);
   Instance instance = generate_instance(shared_map("warehouse-10-20-10-2-1"), 20, model(), 2);
   const Result r = lacam::solve(instance, options(2));
   expect_valid(instance, r);

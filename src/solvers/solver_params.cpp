@@ -1,5 +1,7 @@
 #include "mawpf/solvers/solver_params.hpp"
 
+#include <algorithm>
+
 namespace mawpf {
 
 std::string to_string(PibtVariant variant) {
@@ -12,9 +14,10 @@ std::optional<PibtVariant> parse_pibt_variant(std::string_view name) {
   return std::nullopt;
 }
 
-int resolved_commit_steps(int commit_steps, double corridor_share) {
+int resolved_commit_steps(int commit_steps, double corridor_share, int horizon, int vmax) {
   if (commit_steps > 0) return commit_steps;
-  return corridor_share > LacamParams::kCorridorShare ? 1 : 2;
+  if (corridor_share > LacamParams::kCorridorShare) return 1;
+  return std::clamp(horizon - vmax - 1, 1, 2);
 }
 
 PibtParams push_limit_for(PibtParams params, bool lacam) {

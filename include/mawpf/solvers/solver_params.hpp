@@ -76,8 +76,11 @@ std::optional<AnytimeMode> parse_anytime_mode(std::string_view name);
 // under LaCAM's search (`lacam`) and 0 (none) elsewhere.
 PibtParams push_limit_for(PibtParams params, bool lacam);
 // LacamParams::commit_steps with auto (-1) resolved for a map whose
-// Grid::corridor_share() is `corridor_share`.
-int resolved_commit_steps(int commit_steps, double corridor_share);
+// Grid::corridor_share() is `corridor_share`, PIBT's horizon L and the
+// model's Vmax: 1 on width-one aisles, else 2 where the committed steps leave
+// more than Vmax + 1 of the L (so that the rest of the plan covers braking;
+// L = 6 with K = 4 and L = 3 with K = 2 failed most generations), else 1.
+int resolved_commit_steps(int commit_steps, double corridor_share, int horizon, int vmax);
 
 struct LacamParams {
   bool macro = false;  // commit all L configurations per expansion instead of one
@@ -88,8 +91,8 @@ struct LacamParams {
   // calls on a dense warehouse (docs/decisions.md, "Commit steps"); all L
   // (--macro) fails, because the stop paths from Q_L may collide. -1 (auto):
   // 1 on maps whose passable cells are more than kCorridorShare one-cell
-  // corridors (width-one aisles, where two steps lost runs), else 2
-  // (resolved_commit_steps).
+  // corridors (width-one aisles, where two steps lost runs) and for short
+  // horizons, else 2 (resolved_commit_steps).
   int commit_steps = -1;
   static constexpr double kCorridorShare = 0.25;
   // Work (PIBT calls, deterministic unlike time) without a new node of
