@@ -70,8 +70,9 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
               ->check(CLI::IsMember({"multistep", "classic"})),
           pibt_like);
   tunable(app.add_option("--commit-steps", f.params.lacam.commit_steps,
-                         "lacam: configurations Q_1..Q_K of the L generated that a node's first expansion commits "
-                         "(constrained expansions commit Q_1; -1: 1 on maps of width-one aisles or for L <= Vmax + 2, else 2)")
+                         "lacam: configurations Q_1..Q_K of the L generated that a node's first "
+                         "expansion commits (constrained expansions commit Q_1; -1: 1 on maps of "
+                         "width-one aisles or for L <= Vmax + 2, else 2)")
               ->transform(strict_int(-1, 32)),
           {"lacam"});
   bind(app.add_flag("--macro", f.params.lacam.macro, "lacam: commit all L configurations per expansion"),

@@ -244,8 +244,8 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   const auto& g = generator_.stats();
   result.stats.set("horizon", static_cast<long long>(generator_.horizon()));
   result.stats.set("macro", static_cast<long long>(macro_ ? 1 : 0));
-  result.stats.set("commit_steps",
-                   static_cast<long long>(macro_ ? generator_.horizon() : std::min(commit_steps_, generator_.horizon())));
+  const int committed = macro_ ? generator_.horizon() : std::min(commit_steps_, generator_.horizon());
+  result.stats.set("commit_steps", static_cast<long long>(committed));
   result.stats.set("hl_nodes", static_cast<long long>(nodes_.size()));
   result.stats.set("ll_nodes", low_nodes_);
   result.stats.set("generator_calls", g.calls + checks_);
