@@ -43,30 +43,39 @@ void BM_CandidateEnumeration(benchmark::State& state) {
 }
 BENCHMARK(BM_CandidateEnumeration)->Args({6, 1})->Args({6, 0})->Args({4, 1})->Unit(benchmark::kMillisecond);
 
-// One generator call from the configuration after 40 steps (drawn with
-// free_pass_after = 0, so that every variant times the same configuration),
-// by a generator with free_pass_after = state.range(0).
-void BM_GeneratorCall(benchmark::State& state, const std::string& map_name, int agents, int exact_radius) {
-  const mawpf::Instance instance = mawpf::generate_instance(map(map_name), agents, mawpf::ModelParams{}, 1);
-  mawpf::DistanceTables dist(instance, exact_radius);
-  mawpf::PibtParams params;
-  params.free_pass_after = 0;
-  mawpf::pibt::Generator warmup(instance, dist, params, 1);
+// Times generator calls of a generator with `timed` from the configuration
+// that a generator with `drawn` reaches after `steps` rolling-horizon steps
+// (warm caches): the benchmarks below draw with the feature they vary off, so
+// that every variant and binary times the same configuration.
+void time_generator_calls(benchmark::State& state, const mawpf::Instance& instance, mawpf::DistanceTables& dist,
+                          const mawpf::PibtParams& drawn, const mawpf::PibtParams& timed, int steps) {
+  mawpf::pibt::Generator warmup(instance, dist, drawn, 1);
   std::vector<float> priorities = mawpf::pibt::initial_priorities(instance, dist);
   mawpf::Config q = instance.starts;
   std::vector<mawpf::Config> out;
   const mawpf::Deadline forever;
-  for (int step = 0; step < 40; ++step) {
+  for (int step = 0; step < steps; ++step) {
     if (!warmup.generate(q, mawpf::pibt::priority_order(priorities), {}, out, forever)) break;
     q = out[0];
     mawpf::pibt::update_priorities(q, instance.goals, priorities);
   }
-  params.free_pass_after = static_cast<int>(state.range(0));
-  mawpf::pibt::Generator generator(instance, dist, params, 1);
+  mawpf::pibt::Generator generator(instance, dist, timed, 1);
   const std::vector<int> order = mawpf::pibt::priority_order(priorities);
   for (auto _ : state) benchmark::DoNotOptimize(generator.generate(q, order, {}, out, forever));
   state.counters["pibt_calls"] = benchmark::Counter(static_cast<double>(generator.stats().pibt_calls),
                                                     benchmark::Counter::kAvgIterations);
+}
+
+// One generator call from the configuration after 40 steps (drawn with
+// free_pass_after = 0), by a generator with free_pass_after = state.range(0).
+void BM_GeneratorCall(benchmark::State& state, const std::string& map_name, int agents, int exact_radius) {
+  const mawpf::Instance instance = mawpf::generate_instance(map(map_name), agents, mawpf::ModelParams{}, 1);
+  mawpf::DistanceTables dist(instance, exact_radius);
+  mawpf::PibtParams drawn;
+  drawn.free_pass_after = 0;
+  mawpf::PibtParams timed;
+  timed.free_pass_after = static_cast<int>(state.range(0));
+  time_generator_calls(state, instance, dist, drawn, timed, 40);
 }
 // 200 agents with exact tables; 2,000 on the warehouse with capped ones (R = 16,
 // the auto rule's choice there), in the dense first steps of issue 12's target.
@@ -78,30 +87,17 @@ BENCHMARK_CAPTURE(BM_GeneratorCall, warehouse_20_40_2000_r16, std::string("wareh
 
 // One generator call as LaCAM makes it (push limit state.range(0), 2 under
 // LaCAM), from the configuration after `steps` steps drawn without a push
-// limit (so every variant and binary times the same one): the dense crowds of issue 12 (2,000 and 10,000 agents on the
+// limit: the dense crowds of issue 12 (2,000 and 10,000 agents on the
 // warehouse, capped tables as the auto rule picks there).
 void BM_GeneratorCallPushLimit(benchmark::State& state, const std::string& map_name, int agents, int steps) {
   const mawpf::Instance instance = mawpf::generate_instance(map(map_name), agents, mawpf::ModelParams{}, 1);
   mawpf::DistanceTables dist(instance, 16);
   dist.warm_up(2, mawpf::Deadline());
-  mawpf::PibtParams params;
-  params.push_limit = 0;  // the same configuration for every variant and binary
-  mawpf::pibt::Generator warmup(instance, dist, params, 1);
-  std::vector<float> priorities = mawpf::pibt::initial_priorities(instance, dist);
-  mawpf::Config q = instance.starts;
-  std::vector<mawpf::Config> out;
-  const mawpf::Deadline forever;
-  for (int step = 0; step < steps; ++step) {
-    if (!warmup.generate(q, mawpf::pibt::priority_order(priorities), {}, out, forever)) break;
-    q = out[0];
-    mawpf::pibt::update_priorities(q, instance.goals, priorities);
-  }
-  params.push_limit = static_cast<int>(state.range(0));
-  mawpf::pibt::Generator generator(instance, dist, params, 1);
-  const std::vector<int> order = mawpf::pibt::priority_order(priorities);
-  for (auto _ : state) benchmark::DoNotOptimize(generator.generate(q, order, {}, out, forever));
-  state.counters["pibt_calls"] = benchmark::Counter(static_cast<double>(generator.stats().pibt_calls),
-                                                    benchmark::Counter::kAvgIterations);
+  mawpf::PibtParams drawn;
+  drawn.push_limit = 0;
+  mawpf::PibtParams timed;
+  timed.push_limit = static_cast<int>(state.range(0));
+  time_generator_calls(state, instance, dist, drawn, timed, steps);
 }
 BENCHMARK_CAPTURE(BM_GeneratorCallPushLimit, warehouse_20_40_2000, std::string("warehouse-20-40-10-2-2"), 2000, 40)
     ->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);

@@ -93,9 +93,10 @@ class CandidateView {
   std::uint32_t distinct_last_index(std::size_t j) const { return model_->index(placed(set_->lasts[j])); }
   std::uint32_t last_of(std::size_t k) const { return set_->last_of[k]; }
   // Writes candidate k's L states to `out` (size L).
-  void path(std::size_t k, std::span<AgentState> out) const {
-    std::uint32_t at = set_->leaf[k];
-    for (std::size_t t = out.size(); t-- > 0; at = set_->nodes[at].parent) out[t] = state(at);
+  void path(std::size_t k, std::span<AgentState> out) const { path_to(set_->leaf[k], out); }
+  // Writes the states from the first step to `node` (at depth out.size() - 1) to `out`.
+  void path_to(std::uint32_t node, std::span<AgentState> out) const {
+    for (std::size_t t = out.size(); t-- > 0; node = set_->nodes[node].parent) out[t] = state(node);
   }
 
  private:

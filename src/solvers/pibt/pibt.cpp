@@ -229,9 +229,8 @@ bool Generator::any_free_candidate(int i, const CandidateView& cands, std::size_
     if (verdict == 1 && depth == horizon_ - 1) {
       if (!limits_pushes()) return true;
       // chosen(i) as scratch: i is not planned while its call runs.
-      const std::span<AgentState> path = chosen(i);
-      for (std::uint32_t at = n, t = horizon_; t-- > 0; at = cands.parent(at)) path[t] = cands.state(at);
-      if (resting_pushes(i, path) <= params_.push_limit) return true;
+      cands.path_to(n, chosen(i));
+      if (resting_pushes(i, chosen(i)) <= params_.push_limit) return true;
     }
   }
   return false;
