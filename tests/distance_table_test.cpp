@@ -213,5 +213,38 @@ TEST(DistanceTable, WarmUpOnTwoThreadsGivesTheSameDistances) {
   EXPECT_GT(parallel.lower_bound(), 0);
 }
 
+// The warm-up margin: every state within c*_i + margin steps of the goal is
+// labelled before the search (its values those of a complete table), and a
+// state farther away is not yet.
+TEST(DistanceTable, WarmUpLabelsEveryStateWithinTheMargin) {
+  auto grid = testing::shared_map("random-32-32-20");
+  const Instance instance = generate_instance(grid, 6, ModelParams{}, 3);
+  const MotionModel& m = *instance.model;
+  constexpr int kMargin = 5;
+  DistanceTables warmed(instance);
+  warmed.warm_up(2, Deadline(60'000), {}, kMargin);
+  for (int i = 0; i < instance.num_agents(); ++i) {
+    DistanceTable full(m, instance.goals[i]);
+    full.complete();
+    const int reach = full.get(instance.starts[i]) + kMargin;
+    int within = 0, beyond = 0;
+    for (std::uint32_t s = 0; s < m.num_states(); ++s) {
+      const AgentState state = m.state_at(s);
+      const int d = full.get(state);
+      if (d <= reach) {
+        ++within;
+        ASSERT_TRUE(warmed.agent(i).labelled(state)) << "agent " << i << " state " << s;
+      } else if (d != DistanceTable::kUnreachable && d > reach + 1) {
+        beyond += warmed.agent(i).labelled(state) ? 0 : 1;
+      }
+    }
+    EXPECT_GT(within, 0);
+    EXPECT_GT(beyond, 0) << "agent " << i << ": the warm-up searched the whole table";
+    for (std::uint32_t s = 0; s < m.num_states(); s += 7) {
+      EXPECT_EQ(warmed.agent(i).get(m.state_at(s)), full.get(m.state_at(s)));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mawpf

@@ -37,6 +37,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                      std::to_string(std::countr_zero(f.params.tables.auto_work)) + ", else exact)")
       ->capture_default_str()
       ->transform(strict_int(-1, 0xFFFE));
+  app.add_option("--warm-up-margin", f.params.tables.warm_up_margin,
+                 "the table warm-up labels every state within c*_i + this many steps of the goal (0: up to the start)")
+      ->capture_default_str()
+      ->transform(strict_int(0, 0xFFFE));
   bind(app.add_flag("--pp-restarts", f.params.pp.restarts,
                     "pp: on failure retry with a random priority order until the time limit"),
        {"pp"});

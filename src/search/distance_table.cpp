@@ -208,6 +208,17 @@ std::optional<std::uint16_t> DistanceTable::get_within(const AgentState& s, cons
   return get_index(index);
 }
 
+bool DistanceTable::label_within(int distance, const Deadline& deadline) {
+  // The frontier front has the least distance (BFS): expanding every state
+  // nearer than `distance` labels every state at `distance`.
+  auto front_is_nearer = [&] { return !is_complete() && *slot(frontier_.front()) <= distance; };
+  while (front_is_nearer()) {
+    if (deadline.expired()) return false;
+    for (int k = 0; k < kDeadlineStride && front_is_nearer(); ++k) expand_one();
+  }
+  return true;
+}
+
 void DistanceTable::complete() {
   while (!is_complete()) expand_one();
 }
@@ -276,13 +287,17 @@ long long DistanceTables::lower_bound() {
   return sum;
 }
 
-void DistanceTables::warm_up(int threads, const Deadline& deadline, const std::function<void()>& on_table) {
+void DistanceTables::warm_up(int threads, const Deadline& deadline, const std::function<void()>& on_table,
+                             int margin) {
   // Each index is taken by one thread only, so tables_[i] is written by one thread.
   for_each_index_on_threads(
       instance_->num_agents(), threads,
       [&](int i) {
         if (!tables_[i]) tables_[i] = make(i);
-        tables_[i]->get_within(instance_->starts[i], deadline);
+        const std::optional<std::uint16_t> start = tables_[i]->get_within(instance_->starts[i], deadline);
+        if (margin > 0 && start && *start != DistanceTable::kUnreachable) {
+          tables_[i]->label_within(*start + margin, deadline);
+        }
         if (on_table) on_table();
       },
       [&] { return !deadline.expired(); });

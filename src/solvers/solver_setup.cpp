@@ -24,7 +24,8 @@ std::optional<SolveStatus> SolverSetup::prepare() {
   const double begin_ms = options_->deadline.elapsed_ms();
   const int threads = std::max(1, options_->threads);
   SetupProgress tables_progress(*options_, "distance tables", instance_->num_agents());
-  tables_.warm_up(threads, options_->deadline, [&] { tables_progress.item_done(); });
+  tables_.warm_up(threads, options_->deadline, [&] { tables_progress.item_done(); },
+                  options_->params.tables.warm_up_margin);
   tables_ms_ = options_->deadline.elapsed_ms() - begin_ms;
   // A warm-up cut short leaves tables unfinished: reading c* now would
   // finish them past the deadline.

@@ -61,6 +61,10 @@ class DistanceTable {
   // and the search resumes where it stopped on the next call.
   std::optional<std::uint16_t> get_within(const AgentState& s, const Deadline& deadline);
   static constexpr int kDeadlineStride = 4096;
+  // Runs the backward search until every state within `distance` steps of
+  // the goal is labelled (or the table is complete or capped), giving up once
+  // `deadline` has passed; true when done.
+  bool label_within(int distance, const Deadline& deadline);
   // Runs the backward search to the end.
   void complete();
   // As complete(), but gives up once `deadline` has passed (checked every
@@ -171,14 +175,17 @@ class DistanceTables {
   std::vector<int> start_distances();
   long long lower_bound();  // LB = sum of c*_i
   // Creates every agent's table and runs each search until its start state is
-  // labelled, on `threads` threads (tables are independent, so this is the one
+  // labelled, and on until every state within c*_i + `margin` steps of the
+  // goal is (the search reads those next, see TableParams::warm_up_margin),
+  // on `threads` threads (tables are independent, so this is the one
   // place where they are built concurrently). Tables are created by the
   // workers, one at a time, and each search checks the deadline as it runs,
   // so this returns within about a millisecond of the deadline; tables not
   // reached stay absent (created lazily by agent()). An exception in a worker
   // (std::bad_alloc) is rethrown here. `on_table` runs (on the worker's
   // thread) after each table: a progress hook.
-  void warm_up(int threads, const Deadline& deadline, const std::function<void()>& on_table = {});
+  void warm_up(int threads, const Deadline& deadline, const std::function<void()>& on_table = {},
+               int margin = 0);
   // Runs every table's search to the end on `threads` threads (after
   // warm_up); true when all are complete: from then on get() only reads, so
   // several threads may share the tables. False when the deadline passed first.

@@ -269,6 +269,12 @@ struct TableParams {
   // then count in soc_lb with a lower bound (soc_lb_exact=0). On a
   // 1000 x 1000 map one A* can take seconds.
   double exact_lb_share = 0.25;
+  // The warm-up labels every state within c*_i + this many steps of agent
+  // i's goal, on all threads, instead of stopping at its start: the search
+  // reads that far anyway (7 steps beyond c*_i, median over agents, at 200
+  // agents on random-64-64-20), and there it would extend the tables on one
+  // thread (docs/decisions.md, Warm-up margin).
+  int warm_up_margin = 8;
   // Anytime refinement replans agents with space-time A*, which needs exact
   // distances: with capped tables it found 8 improvements in 9,295
   // iterations at 400 agents on warehouse-20-40-10-2-2 (SoC/LB 1.41 -> 1.37).
