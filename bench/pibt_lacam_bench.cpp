@@ -4,7 +4,8 @@
 //  - GeneratorCall: one PIBT-for-MAWPF call from a configuration reached
 //    after 40 rolling-horizon steps (warm caches), 200 agents on
 //    random-64-64-20 and 2,000 on warehouse-20-40-10-2-2.
-//  - LacamSolve: a whole LaCAM run, 200 agents on random-64-64-20.
+//  - LacamSolve: a whole LaCAM run, 200 agents on random-64-64-20, its plan
+//    checked by the validator (untimed).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -15,6 +16,7 @@
 #include "mawpf/solvers/lacam.hpp"
 #include "solvers/pibt/pibt_generator.hpp"
 #include "mawpf/io/scenario.hpp"
+#include "mawpf/validate/validator.hpp"
 
 namespace {
 
@@ -112,7 +114,16 @@ void BM_LacamSolve(benchmark::State& state) {
     options.seed = static_cast<std::uint64_t>(state.range(0));
     options.deadline = mawpf::Deadline(30000);
     const mawpf::Result r = mawpf::lacam::solve(instance, options);
-    if (r.status != mawpf::SolveStatus::kSolved) state.SkipWithError("not solved");
+    // The validator is the oracle of every plan, outside the timed part.
+    state.PauseTiming();
+    if (r.status != mawpf::SolveStatus::kSolved) {
+      state.SkipWithError("not solved");
+    } else if (const auto report = mawpf::validate_plan(instance, r.plan); !report.valid()) {
+      state.SkipWithError(("invalid plan: " + report.violation->message).c_str());
+    } else {
+      state.counters["soc"] = static_cast<double>(report.soc);
+    }
+    state.ResumeTiming();
   }
 }
 BENCHMARK(BM_LacamSolve)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -10,6 +10,12 @@
 # Benchmark maps are read from ../shared/maps (override with MAWPF_MAPS=DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Without the maps about a hundred tests would fail one by one: say it once.
+maps="${MAWPF_MAPS:-$(pwd)/../shared/maps}"
+if [ ! -f "$maps/random-64-64-20.map" ]; then
+  echo "scripts/test.sh: no benchmark maps in $maps (random-64-64-20.map missing); set MAWPF_MAPS to the folder of the MovingAI maps" >&2
+  exit 2
+fi
 bash scripts/install-deps.sh
 if [ "${1:-}" = "--tsan" ]; then
   export BUILD_DIR=build-tsan

@@ -44,6 +44,23 @@ TEST(Deadline, TheReserveEndsTheRunEarlyForEveryCopy) {
   EXPECT_FALSE(copy.memory_exceeded());
 }
 
+// Parallel searches each reserve for their deepest node: the largest
+// reserve stays, whichever thread wrote last; the winner's exact one replaces it.
+TEST(Deadline, ReserveAtLeastKeepsTheLargest) {
+  const Deadline run = Deadline(60'000).with_output_reserve();
+  const Deadline other_lane = run;
+  run.reserve_at_least_for_plan(5000);
+  other_lane.reserve_at_least_for_plan(3000);
+  EXPECT_NEAR(reserved_states(run), 5000, 1e-6);
+  other_lane.reserve_at_least_for_plan(8000);
+  EXPECT_NEAR(reserved_states(run), 8000, 1e-6);
+  run.reserve_for_plan(4000);  // the winner's plan
+  EXPECT_NEAR(reserved_states(other_lane), 4000, 1e-6);
+  const Deadline plain(60'000);
+  plain.reserve_at_least_for_plan(1000);
+  EXPECT_EQ(plain.reserve_ms(), 0.0);
+}
+
 // Anytime LaCAM and LNS2 refinement report their best plan's size: a whole
 // number of configurations of all agents.
 TEST(Deadline, AnytimeSolversReserveForTheirBestPlan) {

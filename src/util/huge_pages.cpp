@@ -26,8 +26,12 @@ void reexec_with_huge_pages(char** argv) {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;  // set (by us or the user)
   if (!huge_pages_on_request_only()) return;
-  const std::string value =
-      tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1" : "glibc.malloc.hugetlb=1";
+  // One arena: the heaps of glibc's other arenas (one per thread) do not get
+  // huge pages here, so every thread but the main one paid a fault per 4 KB
+  // (docs/decisions.md, "One malloc arena"). Unless the user chose a number.
+  std::string added = "glibc.malloc.hugetlb=1";
+  if (!tunables || !std::strstr(tunables, "glibc.malloc.arena_max")) added += ":glibc.malloc.arena_max=1";
+  const std::string value = tunables && *tunables ? std::string(tunables) + ":" + added : added;
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
   execv("/proc/self/exe", argv);
   // The exec failed (no /proc, say): go on without huge pages.

@@ -69,6 +69,15 @@ class Deadline {
                          std::memory_order_relaxed);
     }
   }
+  // As reserve_for_plan, but never lowers the reserve: for searches side by
+  // side that each reserve for their deepest node (the largest one counts).
+  void reserve_at_least_for_plan(std::size_t states) const {
+    if (!reserve_ms_) return;
+    const double want = kReserveBaseMs + kReserveMsPerState * static_cast<double>(states);
+    double have = reserve_ms_->load(std::memory_order_relaxed);
+    while (have < want && !reserve_ms_->compare_exchange_weak(have, want, std::memory_order_relaxed)) {
+    }
+  }
   double reserve_ms() const {
     return reserve_ms_ ? reserve_ms_->load(std::memory_order_relaxed) : 0.0;
   }

@@ -8,7 +8,8 @@
 namespace mawpf {
 
 // Re-executes the running program once with GLIBC_TUNABLES extended by
-// glibc.malloc.hugetlb=1 when the kernel gives huge pages on request only
+// glibc.malloc.hugetlb=1 (and glibc.malloc.arena_max=1: the heaps of further
+// arenas get no huge pages) when the kernel gives huge pages on request only
 // (transparent_hugepage "madvise" mode), the tunable is not set yet and
 // MAWPF_HUGE_PAGES is not "0". Returns when nothing is to be done or the
 // exec failed (the run then goes on with normal pages).

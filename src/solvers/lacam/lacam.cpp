@@ -90,8 +90,9 @@ std::int32_t Search::add_node(const std::vector<Config>& edge, std::int32_t pare
     // A plan found from here has at least this many steps to write: leave
     // the time for that before the deadline (SPEC 7), as LNS2 does. After
     // the first solution --anytime reserves for its best plan instead.
+    // Parallel searches share the reserve: the deepest node of any counts.
     deepest_ = node.steps;
-    options_->deadline.reserve_for_plan(static_cast<std::size_t>(deepest_ + 1) * static_cast<std::size_t>(n_));
+    options_->deadline.reserve_at_least_for_plan(static_cast<std::size_t>(deepest_ + 1) * static_cast<std::size_t>(n_));
   }
   node.tree.push_back(LowNode{-1, 0});
   ++low_nodes_;
