@@ -223,7 +223,9 @@ TEST(Lacam, OneSearchWithExactTablesOrWhenAsked) {
   SolveOptions exact = parallel_options(4), one = parallel_options(4);
   exact.params.tables.exact_radius = 0;
   one.params.lacam.parallel_searches = 1;
-  for (const SolveOptions& o : {exact, one}) {
+  SolveOptions huge = parallel_options(4);  // a state graph "too large" for a second generator
+  huge.params.lacam.parallel_searches_max_states = instance.model->num_states() - 1;
+  for (const SolveOptions& o : {exact, one, huge}) {
     const Result r = lacam::solve(instance, o);
     expect_valid(instance, r);
     EXPECT_EQ(r.stats.find("parallel_searches"), nullptr);

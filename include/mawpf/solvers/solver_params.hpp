@@ -102,6 +102,12 @@ struct LacamParams {
   // Only with capped tables (large fleets, where runs jam by chance) and
   // without --anytime. 1: one search.
   int parallel_searches = 2;
+  // ... and only on state graphs of at most this many states: each search has
+  // a candidate generator of its own, about 90 bytes per state of the graph
+  // (the live-successor graph, its scratch, the candidate cache). On a
+  // 1000 x 1000 map (12.8 M states) with 2,000 agents a second search took
+  // peak RSS from 3.2 to 4.4 GB; warehouse-20-40-10-2-2 has 620,096.
+  std::size_t parallel_searches_max_states = std::size_t{1} << 22;
   // Work (PIBT calls, deterministic unlike time) without a new node of
   // smaller h before the first restart; it doubles after each restart.
   // About half a second of generator work here (--restart-patience). 150,000

@@ -105,7 +105,11 @@ Result run_parallel_searches(const Instance& instance, const SolveOptions& optio
   if (auto done = first.begin()) return std::move(*done);
   SolverSetup& setup = first.setup();
   // Exact tables grow as a search reads them; capped ones end at their radius.
-  const bool shareable = setup.tables().exact_radius() > 0 &&
+  // On a huge state graph a second generator costs more memory than the
+  // issue's budget leaves (LacamParams::parallel_searches_max_states).
+  const bool small_graph =
+      instance.model->num_states() <= options.params.lacam.parallel_searches_max_states;
+  const bool shareable = small_graph && setup.tables().exact_radius() > 0 &&
                          setup.tables().complete_all(options.threads, options.deadline);
   if (!shareable) return std::move(*first.advance(std::numeric_limits<long long>::max()));
   const int searches = std::min(options.params.lacam.parallel_searches, options.threads);
