@@ -196,27 +196,31 @@ std::uint16_t DistanceTable::get(const AgentState& s) {
   return get_index(model_->index(s));
 }
 
+// The searches with a deadline in view: expand while `more()` holds,
+// looking at the deadline every kDeadlineStride expansions; false when it
+// passed first.
+template <class More>
+bool DistanceTable::expand_within(More more, const Deadline& deadline) {
+  while (more()) {
+    if (deadline.expired()) return false;
+    for (int k = 0; k < kDeadlineStride && more(); ++k) expand_one();
+  }
+  return true;
+}
+
 std::optional<std::uint16_t> DistanceTable::get_within(const AgentState& s, const Deadline& deadline) {
   if (!model_->is_valid_state(s)) return kUnreachable;
   const std::uint32_t index = model_->index(s);
   // Capped tables: a start outside the window still needs the cap (offset).
   const std::uint16_t* l = slot(index);
-  while ((!l || *l == 0) && !is_complete()) {
-    if (deadline.expired()) return std::nullopt;
-    for (int k = 0; k < kDeadlineStride && (!l || *l == 0) && !is_complete(); ++k) expand_one();
-  }
+  if (!expand_within([&] { return (!l || *l == 0) && !is_complete(); }, deadline)) return std::nullopt;
   return get_index(index);
 }
 
 bool DistanceTable::label_within(int distance, const Deadline& deadline) {
   // The frontier front has the least distance (BFS): expanding every state
   // nearer than `distance` labels every state at `distance`.
-  auto front_is_nearer = [&] { return !is_complete() && *slot(frontier_.front()) <= distance; };
-  while (front_is_nearer()) {
-    if (deadline.expired()) return false;
-    for (int k = 0; k < kDeadlineStride && front_is_nearer(); ++k) expand_one();
-  }
-  return true;
+  return expand_within([&] { return !is_complete() && *slot(frontier_.front()) <= distance; }, deadline);
 }
 
 void DistanceTable::complete() {
@@ -224,11 +228,7 @@ void DistanceTable::complete() {
 }
 
 bool DistanceTable::complete_within(const Deadline& deadline) {
-  while (!is_complete()) {
-    if (deadline.expired()) return false;
-    for (int k = 0; k < kDeadlineStride && !is_complete(); ++k) expand_one();
-  }
-  return true;
+  return expand_within([&] { return !is_complete(); }, deadline);
 }
 
 std::size_t DistanceTable::bytes() const {

@@ -98,6 +98,8 @@ class DistanceTable {
   // cell distances; the radius is allocate()'s.
   void start_search(int goal_cell);
   void expand_one();
+  template <class More>
+  bool expand_within(More more, const Deadline& deadline);
   void cap();
   std::uint16_t estimate(std::uint32_t index) const;
 

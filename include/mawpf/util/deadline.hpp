@@ -64,16 +64,13 @@ class Deadline {
   // the run ends early by what validating, formatting and writing that many
   // states and exiting take (any thread; no-op without with_output_reserve()).
   void reserve_for_plan(std::size_t states) const {
-    if (reserve_ms_) {
-      reserve_ms_->store(kReserveBaseMs + kReserveMsPerState * static_cast<double>(states),
-                         std::memory_order_relaxed);
-    }
+    if (reserve_ms_) reserve_ms_->store(reserve_ms_for(states), std::memory_order_relaxed);
   }
   // As reserve_for_plan, but never lowers the reserve: for searches side by
   // side that each reserve for their deepest node (the largest one counts).
   void reserve_at_least_for_plan(std::size_t states) const {
     if (!reserve_ms_) return;
-    const double want = kReserveBaseMs + kReserveMsPerState * static_cast<double>(states);
+    const double want = reserve_ms_for(states);
     double have = reserve_ms_->load(std::memory_order_relaxed);
     while (have < want && !reserve_ms_->compare_exchange_weak(have, want, std::memory_order_relaxed)) {
     }
@@ -90,6 +87,9 @@ class Deadline {
   static constexpr double kReserveMsPerState = 260e-6;
 
  private:
+  static double reserve_ms_for(std::size_t states) {
+    return kReserveBaseMs + kReserveMsPerState * static_cast<double>(states);
+  }
   // Where the run ends: the limit, or a phase's end when sooner() moved it,
   // and the run's limit less the output reserve.
   double end_ms() const {
