@@ -73,6 +73,25 @@ void BM_LazyStartQuery(benchmark::State& state, const std::string& map) {
   }
 }
 
+// One table as the solvers' warm-up builds it: up to the start, then every
+// state within c*_i + 8 (TableParams::warm_up_margin), breadth-first or
+// guided towards the start (TableParams::guided_tables).
+void BM_WarmUpTable(benchmark::State& state, const std::string& map, bool guided) {
+  const Fixture& f = fixture(map);
+  std::size_t i = 0;
+  long long expansions = 0, tables = 0;
+  for (auto _ : state) {
+    const std::size_t agent = i++ % 64;
+    const int focus = guided ? f.instance.starts[agent].cell : -1;
+    mawpf::DistanceTable table(*f.instance.model, f.instance.goals[agent], 0, focus);
+    const int start = table.get(f.instance.starts[agent]);
+    table.label_within(start + 8, mawpf::Deadline(60'000));
+    expansions += table.expansions();
+    ++tables;
+  }
+  state.counters["expansions"] = static_cast<double>(expansions) / static_cast<double>(std::max(tables, 1LL));
+}
+
 // The far-field part of a capped table: one cell BFS (CellDistances).
 void BM_CellDistances(benchmark::State& state, const std::string& map) {
   const Fixture& f = fixture(map);
@@ -92,6 +111,14 @@ BENCHMARK_CAPTURE(BM_CellDistances, random_1000_1000_20, std::string("random-100
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullTable, random_64_64_20, std::string("random-64-64-20"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullTable, warehouse_20_40_10_2_2, std::string("warehouse-20-40-10-2-2"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WarmUpTable, random_64_64_20_bfs, std::string("random-64-64-20"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WarmUpTable, random_64_64_20_guided, std::string("random-64-64-20"), true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WarmUpTable, warehouse_20_40_10_2_2_bfs, std::string("warehouse-20-40-10-2-2"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WarmUpTable, warehouse_20_40_10_2_2_guided, std::string("warehouse-20-40-10-2-2"), true)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LazyStartQuery, random_64_64_20, std::string("random-64-64-20"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LazyStartQuery, warehouse_20_40_10_2_2, std::string("warehouse-20-40-10-2-2"))

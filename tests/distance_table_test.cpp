@@ -221,7 +221,7 @@ TEST(DistanceTable, WarmUpLabelsEveryStateWithinTheMargin) {
   const Instance instance = generate_instance(grid, 6, ModelParams{}, 3);
   const MotionModel& m = *instance.model;
   constexpr int kMargin = 5;
-  DistanceTables warmed(instance);
+  DistanceTables warmed(instance, 0, FarEstimate::kOrder, /*guided=*/false);
   warmed.warm_up(2, Deadline(60'000), {}, kMargin);
   for (int i = 0; i < instance.num_agents(); ++i) {
     DistanceTable full(m, instance.goals[i]);
@@ -244,6 +244,95 @@ TEST(DistanceTable, WarmUpLabelsEveryStateWithinTheMargin) {
       EXPECT_EQ(warmed.agent(i).get(m.state_at(s)), full.get(m.state_at(s)));
     }
   }
+}
+
+// 4-connected cell distances from `from` (the oracle of the guided tables' h).
+std::vector<int> cell_distances_from(const Grid& grid, int from) {
+  std::vector<int> dist(grid.num_cells(), -1);
+  std::queue<int> open;
+  dist[from] = 0;
+  open.push(from);
+  while (!open.empty()) {
+    const int c = open.front();
+    open.pop();
+    const int x = grid.x(c), y = grid.y(c);
+    for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+      const int nx = x + dx, ny = y + dy;
+      if (nx < 0 || ny < 0 || nx >= grid.width() || ny >= grid.height()) continue;
+      const int n = ny * grid.width() + nx;
+      if (!grid.passable(n) || dist[n] >= 0) continue;
+      dist[n] = dist[c] + 1;
+      open.push(n);
+    }
+  }
+  return dist;
+}
+
+// A guided table (A* towards a focus cell) gives every state the distance of
+// the breadth-first table, read lazily in any order and once complete, for
+// several models, and also for a focus the goal cannot reach.
+TEST(DistanceTable, GuidedTableMatchesBreadthFirstOnEveryState) {
+  auto grid = testing::shared_map("random-32-32-20");
+  for (auto [vmax, trot] : {std::pair{2, 2}, {1, 1}, {3, 3}}) {
+    ModelParams p;
+    p.vmax = vmax;
+    p.trot = trot;
+    const Instance instance = generate_instance(grid, 4, p, 11 + vmax);
+    const MotionModel& m = *instance.model;
+    for (int i = 0; i < instance.num_agents(); ++i) {
+      DistanceTable bfs(m, instance.goals[i]);
+      bfs.complete();
+      DistanceTable guided(m, instance.goals[i], 0, instance.starts[i].cell);
+      ASSERT_TRUE(guided.is_guided());
+      EXPECT_EQ(guided.get(instance.starts[i]), bfs.get(instance.starts[i]));
+      // Lazily, in a scattered order (a stride coprime to the state count).
+      const std::uint32_t n = m.num_states();
+      for (std::uint32_t k = 0, s = 0; k < n / 8; ++k, s = (s + 7919) % n) {
+        ASSERT_EQ(guided.get(m.state_at(s)), bfs.get(m.state_at(s))) << "vmax " << vmax << " state " << s;
+      }
+      guided.complete();
+      for (std::uint32_t s = 0; s < n; ++s) ASSERT_EQ(guided.get(m.state_at(s)), bfs.get(m.state_at(s)));
+    }
+  }
+  auto split = inline_map("...@...\n...@...");
+  MotionModel m(*split, ModelParams{});
+  DistanceTable bfs(m, at(*split, 0, 0, 0, 0));
+  DistanceTable guided(m, at(*split, 0, 0, 0, 0), 0, split->width() - 1);  // focus across the wall
+  bfs.complete();
+  for (std::uint32_t s = 0; s < m.num_states(); ++s) EXPECT_EQ(guided.get(m.state_at(s)), bfs.get(m.state_at(s)));
+  EXPECT_EQ(guided.get(at(*split, 6, 0, 0, 0)), DistanceTable::kUnreachable);
+}
+
+// The guided warm-up labels every state within c*_i + margin on a way from
+// the start (distance to the goal + ceil(cells from the start / Vmax)), and
+// far fewer states than the breadth-first one.
+TEST(DistanceTable, GuidedWarmUpLabelsTheCorridorWithinTheMargin) {
+  auto grid = testing::shared_map("random-32-32-20");
+  const Instance instance = generate_instance(grid, 6, ModelParams{}, 3);
+  const MotionModel& m = *instance.model;
+  constexpr int kMargin = 5;
+  DistanceTables guided(instance), bfs(instance, 0, FarEstimate::kOrder, false);
+  guided.warm_up(1, Deadline(60'000), {}, kMargin);
+  bfs.warm_up(1, Deadline(60'000), {}, kMargin);
+  long long guided_labelled = 0, bfs_labelled = 0;
+  for (int i = 0; i < instance.num_agents(); ++i) {
+    DistanceTable full(m, instance.goals[i]);
+    full.complete();
+    const int reach = full.get(instance.starts[i]) + kMargin;
+    const std::vector<int> cells = cell_distances_from(*grid, instance.starts[i].cell);
+    for (std::uint32_t s = 0; s < m.num_states(); ++s) {
+      const AgentState state = m.state_at(s);
+      const int d = full.get(state);
+      guided_labelled += guided.agent(i).labelled(state) ? 1 : 0;
+      bfs_labelled += bfs.agent(i).labelled(state) ? 1 : 0;
+      if (d == DistanceTable::kUnreachable || cells[state.cell] < 0) continue;
+      if (d + (cells[state.cell] + m.vmax() - 1) / m.vmax() <= reach) {
+        ASSERT_TRUE(guided.agent(i).labelled(state)) << "agent " << i << " state " << s;
+      }
+    }
+  }
+  EXPECT_LT(guided_labelled, bfs_labelled * 9 / 10);
+  EXPECT_EQ(guided.start_distances(), bfs.start_distances());
 }
 
 }  // namespace

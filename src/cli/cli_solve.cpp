@@ -41,6 +41,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                  "the table warm-up labels every state within c*_i + this many steps of the goal (0: up to the start)")
       ->capture_default_str()
       ->transform(strict_int(0, 0xFFFE));
+  app.add_option("--guided-tables", f.params.tables.guided_tables,
+                 "exact distance tables search from the goal towards the start, A* (1), or breadth-first (0); "
+                 "same distances")
+      ->capture_default_str()
+      ->transform(strict_switch());
   bind(app.add_flag("--pp-restarts", f.params.pp.restarts,
                     "pp: on failure retry with a random priority order until the time limit"),
        {"pp"});

@@ -8,13 +8,18 @@
 
 namespace mawpf {
 
-DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal, int exact_radius)
+DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal, int exact_radius, int focus_cell)
     : model_(&model), goal_(goal) {
   allocate(exact_radius);
   start_search(goal.cell);
   const std::uint32_t g = model.index(goal);
   *slot(g) = 1;
-  frontier_.push_back(g);
+  guided_ = radius_ == 0 && focus_cell >= 0 && guide_.start(model, focus_cell);
+  if (guided_) {
+    guide_.seed(g, static_cast<std::uint32_t>(model.passable_index(goal.cell)));
+  } else {
+    frontier_.push_back(g);
+  }
 }
 
 DistanceTable::DistanceTable(const MotionModel& model, AtRestIn goal) : model_(&model), goal_{goal.cell, 0, 0} {
@@ -58,10 +63,13 @@ std::uint16_t* DistanceTable::slot(std::uint32_t index) const {
   return label_.get() + (static_cast<std::size_t>(y) * window_.w + x) * per_cell + index % per_cell;
 }
 
-bool DistanceTable::labelled(const AgentState& s) const {
-  const std::uint16_t* l = slot(model_->index(s));
+bool DistanceTable::known(std::uint32_t index) const {
+  if (guided_) return guide_.closed(index);
+  const std::uint16_t* l = slot(index);
   return l && *l != 0;
 }
+
+bool DistanceTable::labelled(const AgentState& s) const { return known(model_->index(s)); }
 
 void DistanceTable::reset(AtRestIn goal) {
   if (std::max(goal.exact_radius, 0) != radius_) {
@@ -90,6 +98,7 @@ void DistanceTable::start_search(int goal_cell) {
 
 void DistanceTable::start(AtRestIn goal) {
   goal_ = AgentState{goal.cell, 0, 0};
+  guided_ = false;
   start_search(goal.cell);
   for (int h = 0; h < model_->num_headings(); ++h) {
     const std::uint32_t g = model_->index(AgentState{goal.cell, static_cast<std::uint8_t>(h), 0});
@@ -99,6 +108,10 @@ void DistanceTable::start(AtRestIn goal) {
 }
 
 void DistanceTable::expand_one() {
+  if (guided_) {
+    expand_guided();
+    return;
+  }
   const std::uint32_t current = frontier_.front();
   const std::uint16_t current_label = *slot(current);
   // Labels are distance + 1, so the first state at distance R ends the search.
@@ -109,6 +122,7 @@ void DistanceTable::expand_one() {
     return;
   }
   frontier_.pop_front();
+  ++expansions_;
   const auto next_label = static_cast<std::uint16_t>(current_label + 1);
   // The hot loop of every table: predecessors straight from the dense index,
   // without building AgentStates (same transitions as for_each_predecessor).
@@ -129,7 +143,42 @@ void DistanceTable::expand_one() {
   if (frontier_.empty()) frontier_.shrink_to_fit();
 }
 
+// The same transitions as expand_one, in A* order: a predecessor is
+// (re)labelled when this is a shorter way to it (it may be open with a longer one).
+void DistanceTable::expand_guided() {
+  const std::uint32_t current = guide_.pop();
+  if (current == GuidedFrontier::kNone) {
+    // Complete: every label is final and unlabelled states are unreachable,
+    // as in a complete breadth-first table, which answers from the labels alone.
+    guide_.release();
+    guided_ = false;
+    return;
+  }
+  guide_.close(current);
+  ++expansions_;
+  const std::uint16_t next_label = static_cast<std::uint16_t>(label_[current] + 1);
+  const int per_cell = model_->states_per_cell();
+  const int cell = model_->cell_of_index(current);
+  for (const Primitive& p : model_->reverse_primitives_of_local(static_cast<int>(current % per_cell))) {
+    int from_cell = cell;
+    if (p.move > 0) {
+      if (model_->free_run(cell, (p.direction + 2) & 3) < p.move) continue;
+      from_cell -= p.move * model_->delta(p.direction);
+    }
+    const auto passable = static_cast<std::uint32_t>(model_->passable_index(from_cell));
+    const std::uint32_t prev = passable * per_cell + p.local;
+    std::uint16_t& label = label_[prev];
+    if (label != 0 && label <= next_label) continue;  // closed ones have their least label
+    label = next_label;
+    guide_.push(prev, passable, next_label - 1);
+  }
+}
+
 std::uint16_t DistanceTable::get_index(std::uint32_t index) {
+  if (guided_) {
+    while (!guide_.closed(index) && !is_complete()) expand_guided();
+    return guide_.closed(index) ? static_cast<std::uint16_t>(label_[index] - 1) : kUnreachable;
+  }
   if (radius_ == 0) {
     // Distances are final once assigned (BFS layers), so stop as soon as set.
     while (label_[index] == 0 && !is_complete()) expand_one();
@@ -212,14 +261,14 @@ std::optional<std::uint16_t> DistanceTable::get_within(const AgentState& s, cons
   if (!model_->is_valid_state(s)) return kUnreachable;
   const std::uint32_t index = model_->index(s);
   // Capped tables: a start outside the window still needs the cap (offset).
-  const std::uint16_t* l = slot(index);
-  if (!expand_within([&] { return (!l || *l == 0) && !is_complete(); }, deadline)) return std::nullopt;
+  if (!expand_within([&] { return !known(index) && !is_complete(); }, deadline)) return std::nullopt;
   return get_index(index);
 }
 
 bool DistanceTable::label_within(int distance, const Deadline& deadline) {
   // The frontier front has the least distance (BFS): expanding every state
   // nearer than `distance` labels every state at `distance`.
+  if (guided_) return expand_within([&] { return !is_complete() && guide_.front_f() <= distance; }, deadline);
   return expand_within([&] { return !is_complete() && *slot(frontier_.front()) <= distance; }, deadline);
 }
 
@@ -232,7 +281,8 @@ bool DistanceTable::complete_within(const Deadline& deadline) {
 }
 
 std::size_t DistanceTable::bytes() const {
-  return size_ * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t) + cell_dist_.bytes();
+  return size_ * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t) + cell_dist_.bytes() +
+         (guided_ ? guide_.bytes() : 0);
 }
 
 int resolve_exact_radius(int requested, const MotionModel& model, int agents, std::size_t auto_work,
@@ -241,13 +291,14 @@ int resolve_exact_radius(int requested, const MotionModel& model, int agents, st
   return agent_states(model, agents) > auto_work ? auto_radius : 0;
 }
 
-DistanceTables::DistanceTables(const Instance& instance, int exact_radius, FarEstimate far)
-    : instance_(&instance), radius_(std::max(exact_radius, 0)), tables_(instance.num_agents()) {
+DistanceTables::DistanceTables(const Instance& instance, int exact_radius, FarEstimate far, bool guided)
+    : instance_(&instance), radius_(std::max(exact_radius, 0)), guided_(guided), tables_(instance.num_agents()) {
   if (far == FarEstimate::kLowerBound) far_bound_ = std::make_shared<KinematicBound>(*instance.model);
 }
 
 std::shared_ptr<DistanceTable> DistanceTables::make(int i) const {
-  auto table = std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i], radius_);
+  const int focus = guided_ ? instance_->starts[i].cell : -1;
+  auto table = std::make_shared<DistanceTable>(*instance_->model, instance_->goals[i], radius_, focus);
   table->set_far_bound(far_bound_.get());
   return table;
 }
@@ -322,11 +373,17 @@ std::vector<int> start_distances_low_memory(const Instance& instance, int thread
   for_each_index_on_threads(
       instance.num_agents(), threads,
       [&](int i) {
-        DistanceTable table(*instance.model, instance.goals[i]);
+        DistanceTable table(*instance.model, instance.goals[i], 0, instance.starts[i].cell);
         distances[i] = table.get(instance.starts[i]);
       },
       [] { return true; });
   return distances;
+}
+
+long long DistanceTables::expansions() const {
+  long long total = 0;
+  for (const auto& t : tables_) total += t ? t->expansions() : 0;
+  return total;
 }
 
 std::size_t DistanceTables::bytes() const {

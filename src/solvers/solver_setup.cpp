@@ -14,7 +14,8 @@ SolverSetup::SolverSetup(const Instance& instance, const SolveOptions& options)
       options_(&options),
       tables_(instance, resolve_exact_radius(options.params.tables.exact_radius, *instance.model,
                                              instance.num_agents(), options.params.tables.auto_work,
-                                             options.params.tables.auto_radius)) {}
+                                             options.params.tables.auto_radius),
+              FarEstimate::kOrder, options.params.tables.guided_tables) {}
 
 SolverSetup::~SolverSetup() {
   if (tables_.bytes() >= kBackgroundReleaseBytes) release_in_background(std::move(tables_));
@@ -27,6 +28,7 @@ std::optional<SolveStatus> SolverSetup::prepare() {
   tables_.warm_up(threads, options_->deadline, [&] { tables_progress.item_done(); },
                   options_->params.tables.warm_up_margin);
   tables_ms_ = options_->deadline.elapsed_ms() - begin_ms;
+  warm_up_expansions_ = tables_.expansions();
   // A warm-up cut short leaves tables unfinished: reading c* now would
   // finish them past the deadline.
   if (options_->deadline.expired()) return SolveStatus::kTimeout;
@@ -60,6 +62,10 @@ Result SolverSetup::make_result(SolveStatus status) const {
   result.status = status;
   result.stats.set("exact_radius", static_cast<long long>(tables_.exact_radius()));
   result.stats.set("tables_ms", static_cast<long long>(tables_ms_));
+  // Per agent: how far the warm-up searched, and how far the tables were searched in all.
+  const long long agents = std::max(instance_->num_agents(), 1);
+  result.stats.set("warm_up_expansions_per_agent", warm_up_expansions_ / agents);
+  result.stats.set("table_expansions_per_agent", tables_.expansions() / agents);
   result.stats.set("start_distances_ms", static_cast<long long>(distances_ms_));
   const int n = std::max(instance_->num_agents(), 1);
   result.stats.set("table_bytes_per_agent", static_cast<long long>(tables_.bytes() / static_cast<std::size_t>(n)));

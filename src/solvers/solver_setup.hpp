@@ -52,6 +52,7 @@ class SolverSetup {
   int exact_agents_ = 0;  // agents whose distances_ entry is c*_i (the others: a lower bound)
   bool prepared_ = false;
   double tables_ms_ = 0;     // table warm-up (up to each start)
+  long long warm_up_expansions_ = 0;  // states the warm-up expanded (all tables)
   double distances_ms_ = 0;  // exact c*_i beyond the tables (capped tables)
 };
 

@@ -23,6 +23,7 @@
 #include "mawpf/model/instance.hpp"
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/search/cell_distances.hpp"
+#include "mawpf/search/guided_frontier.hpp"
 
 namespace mawpf {
 
@@ -35,7 +36,10 @@ class DistanceTable {
   // `model` is not owned and must outlive the table. With `exact_radius`
   // R > 0 the table is capped as for AtRestIn below (exact up to R steps,
   // estimates beyond): the scalable heuristic of large fleets.
-  DistanceTable(const MotionModel& model, const AgentState& goal, int exact_radius = 0);
+  // With a `focus_cell` (>= 0: the agent's start cell) an exact table's
+  // search is guided towards it (GuidedFrontier, A*): the same distances,
+  // found nearest the start-goal corridor first. Capped tables ignore it.
+  DistanceTable(const MotionModel& model, const AgentState& goal, int exact_radius = 0, int focus_cell = -1);
   // Distances to a goal *cell* (lifelong tasks, SPEC 8): every state of the
   // cell at rest, any heading, is a goal (a multi-source backward search).
   // With `exact_radius` R > 0 the search stops after the states at distance
@@ -63,7 +67,8 @@ class DistanceTable {
   static constexpr int kDeadlineStride = 4096;
   // Runs the backward search until every state within `distance` steps of
   // the goal is labelled (or the table is complete or capped), giving up once
-  // `deadline` has passed; true when done.
+  // `deadline` has passed; true when done. A guided table labels every state
+  // within `distance` steps on a path from the focus cell (f <= distance).
   bool label_within(int distance, const Deadline& deadline);
   // Runs the backward search to the end.
   void complete();
@@ -71,7 +76,8 @@ class DistanceTable {
   // kDeadlineStride expansions); true when complete.
   bool complete_within(const Deadline& deadline);
   // No state left to expand: searched to the end, or to the exact radius.
-  bool is_complete() const { return frontier_.empty(); }
+  bool is_complete() const { return guided_ ? guide_.empty() : frontier_.empty(); }
+  bool is_guided() const { return guided_; }  // guided and not complete yet
   // True when some distances are estimates (exact_radius reached).
   bool is_capped() const { return capped_; }
   // Beyond the exact radius, `bound(s, cell distance, goal)` (at least R + 1)
@@ -85,6 +91,7 @@ class DistanceTable {
   // 4-connected cell distances to the goal cell per passable index, kept by
   // capped tables only (empty otherwise).
   const CellDistances& cell_distances() const { return cell_dist_; }
+  long long expansions() const { return expansions_; }  // states expanded so far
   std::size_t bytes() const;
   const AgentState& goal() const { return goal_; }
 
@@ -98,6 +105,9 @@ class DistanceTable {
   // cell distances; the radius is allocate()'s.
   void start_search(int goal_cell);
   void expand_one();
+  void expand_guided();
+  // The state's distance is final (breadth-first: labelled; guided: closed).
+  bool known(std::uint32_t index) const;
   template <class More>
   bool expand_within(More more, const Deadline& deadline);
   void cap();
@@ -125,6 +135,10 @@ class DistanceTable {
   // the BFS frontier, not of the table (a vector with a head index measured
   // no faster under callgrind).
   std::deque<std::uint32_t> frontier_;
+  // Guided (exact tables with a focus): the open list instead of frontier_.
+  bool guided_ = false;
+  GuidedFrontier guide_;
+  long long expansions_ = 0;
   // Exact radius (0: none), and for the estimate beyond it: cell distances
   // to the goal cell per passable index, and the least of them at distance R.
   int radius_ = 0;
@@ -155,8 +169,10 @@ enum class FarEstimate {
 class DistanceTables {
  public:
   // `exact_radius` as for DistanceTable (0: exact tables).
+  // `guided`: exact tables search towards the agent's start (DistanceTable's
+  // focus), same distances (TableParams::guided_tables).
   explicit DistanceTables(const Instance& instance, int exact_radius = 0,
-                          FarEstimate far = FarEstimate::kOrder);
+                          FarEstimate far = FarEstimate::kOrder, bool guided = true);
   int exact_radius() const { return radius_; }
   DistanceTable& agent(int i);
   // Makes agent i use `table` (shared, e.g. one table per lifelong task cell)
@@ -192,6 +208,7 @@ class DistanceTables {
   // warm_up); true when all are complete: from then on get() only reads, so
   // several threads may share the tables. False when the deadline passed first.
   bool complete_all(int threads, const Deadline& deadline);
+  long long expansions() const;  // states expanded by all tables so far
   std::size_t bytes() const;
 
  private:
@@ -199,6 +216,7 @@ class DistanceTables {
 
   const Instance* instance_;
   int radius_ = 0;
+  bool guided_ = true;
   std::shared_ptr<const KinematicBound> far_bound_;  // FarEstimate::kLowerBound
   std::vector<std::shared_ptr<DistanceTable>> tables_;
   Provider provider_;

@@ -281,6 +281,11 @@ struct TableParams {
   // agents on random-64-64-20), and there it would extend the tables on one
   // thread (docs/decisions.md, Warm-up margin).
   int warm_up_margin = 8;
+  // Exact tables search from the goal towards the agent's start (A*, h = cell
+  // distance / Vmax) instead of breadth-first: the same distances, and the
+  // states near the agent's way are known after fewer expansions
+  // (docs/decisions.md, "Guided tables"). false: breadth-first (ablation).
+  bool guided_tables = true;
   // Anytime refinement replans agents with space-time A*, which needs exact
   // distances: with capped tables it found 8 improvements in 9,295
   // iterations at 400 agents on warehouse-20-40-10-2-2 (SoC/LB 1.41 -> 1.37).
