@@ -138,6 +138,39 @@ TEST(DistanceTable, CappedGoalStateTableIsExactUpToItsRadius) {
   }
 }
 
+// On a map large against the radius the labels sit in a diamond of cells
+// around the goal (Manhattan distance <= R * Vmax), also one cut by the
+// map's border: exact up to R as the full table, an estimate beyond.
+TEST(DistanceTable, CappedTableInADiamondWindowIsExactUpToItsRadius) {
+  auto grid = testing::shared_map("warehouse-10-20-10-2-1");
+  Instance instance = generate_instance(grid, 3, ModelParams{}, 4);
+  const MotionModel& m = *instance.model;
+  int corner = 0;
+  while (!m.is_valid_state(AgentState{corner, 0, 0})) ++corner;  // the first passable cell: a border
+  instance.goals.push_back(AgentState{corner, 0, 0});
+  for (const int radius : {4, 7}) {
+    for (const AgentState& goal : instance.goals) {
+      DistanceTable exact(m, goal), capped(m, goal, radius);
+      exact.complete();
+      capped.complete();
+      EXPECT_LT(capped.bytes(), m.num_states() * sizeof(std::uint16_t) / 4 + capped.cell_distances().bytes());
+      int near = 0;
+      for (std::uint32_t i = 0; i < m.num_states(); ++i) {
+        const int d = exact.get_index(i), e = capped.get_index(i);
+        if (d <= radius) {
+          ASSERT_EQ(e, d) << "radius " << radius << " state " << i;
+          ++near;
+        } else if (d == DistanceTable::kUnreachable) {
+          ASSERT_EQ(e, DistanceTable::kUnreachable) << "state " << i;
+        } else {
+          ASSERT_GT(e, radius) << "state " << i;
+        }
+      }
+      EXPECT_GT(near, radius);
+    }
+  }
+}
+
 // The refiner's capped tables (FarEstimate::kLowerBound): exact up to R and,
 // beyond it, a lower bound on the exact distance (admissible for A*) that is
 // at least R + 1; unreachable states stay unreachable.

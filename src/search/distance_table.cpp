@@ -1,6 +1,7 @@
 #include "mawpf/search/distance_table.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <new>
 
 #include "mawpf/search/kinematic_bound.hpp"
@@ -28,19 +29,29 @@ DistanceTable::DistanceTable(const MotionModel& model, AtRestIn goal) : model_(&
 }
 
 // Exact tables label every state of the dense index. Capped ones label only
-// states within R steps, whose cells lie within R * Vmax cells of the goal:
-// a window of cells around it, a small block from the heap (tens of KB at
-// R = 8 instead of 2 bytes per state of the map, and no fresh pages).
+// states within R steps, whose cells lie within R * Vmax moves of the goal
+// (Manhattan): a diamond of cells around it, a small block from the heap
+// (tens of KB at R = 8 instead of 2 bytes per state of the map, and no fresh
+// pages; half the square box around it that it replaced).
 // A window larger than a quarter of the dense table (large R on a small map)
 // is not worth it: the table is then dense, capped by the radius only.
 void DistanceTable::allocate(int exact_radius) {
   radius_ = std::max(exact_radius, 0);
-  const Grid& grid = model_->grid();
-  const int span = 2 * radius_ * model_->vmax() + 1;
-  window_ = Window{0, 0, std::min(span, grid.width()), std::min(span, grid.height())};
-  const std::size_t window_states = static_cast<std::size_t>(window_.w) * window_.h * model_->states_per_cell();
+  const std::size_t reach = static_cast<std::size_t>(radius_) * model_->vmax();
+  const std::size_t cells = 2 * reach * reach + 2 * reach + 1;
+  const std::size_t window_states = cells * model_->states_per_cell();
   windowed_ = radius_ > 0 && 4 * window_states <= model_->num_states();
   size_ = windowed_ ? window_states : model_->num_states();
+  if (windowed_) {
+    const int r = static_cast<int>(reach);
+    window_.reach = r;
+    window_.row_begin.resize(2 * reach + 1);
+    std::uint32_t begin = 0;
+    for (int k = 0; k <= 2 * r; ++k) {
+      window_.row_begin[k] = begin;
+      begin += static_cast<std::uint32_t>(2 * (r - std::abs(k - r)) + 1);
+    }
+  }
   label_.reset(static_cast<std::uint16_t*>(std::calloc(size_, sizeof(std::uint16_t))));
   if (!label_) throw std::bad_alloc();
 }
@@ -48,9 +59,8 @@ void DistanceTable::allocate(int exact_radius) {
 void DistanceTable::place_window(int goal_cell) {
   if (!windowed_) return;
   const Grid& grid = model_->grid();
-  const int reach = radius_ * model_->vmax();
-  window_.x0 = std::clamp(grid.x(goal_cell) - reach, 0, grid.width() - window_.w);
-  window_.y0 = std::clamp(grid.y(goal_cell) - reach, 0, grid.height() - window_.h);
+  window_.cx = grid.x(goal_cell);
+  window_.cy = grid.y(goal_cell);
 }
 
 std::uint16_t* DistanceTable::slot(std::uint32_t index) const {
@@ -58,9 +68,11 @@ std::uint16_t* DistanceTable::slot(std::uint32_t index) const {
   const int per_cell = model_->states_per_cell();
   const int cell = model_->cell_of_index(index);
   const Grid& grid = model_->grid();
-  const int x = grid.x(cell) - window_.x0, y = grid.y(cell) - window_.y0;
-  if (x < 0 || y < 0 || x >= window_.w || y >= window_.h) return nullptr;
-  return label_.get() + (static_cast<std::size_t>(y) * window_.w + x) * per_cell + index % per_cell;
+  const int dx = grid.x(cell) - window_.cx, dy = grid.y(cell) - window_.cy;
+  const int half = window_.reach - std::abs(dy);  // the row's cells: |dx| <= half
+  if (half < 0 || std::abs(dx) > half) return nullptr;
+  const std::size_t at = window_.row_begin[dy + window_.reach] + static_cast<std::size_t>(dx + half);
+  return label_.get() + at * per_cell + index % per_cell;
 }
 
 bool DistanceTable::known(std::uint32_t index) const {

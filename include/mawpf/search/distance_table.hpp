@@ -9,8 +9,9 @@
 // released when the search completes. 1000 agents on warehouse-20-40-10-2-2
 // (620,096 states at Vmax=2, Trot=2) cost 1000 x 1.24 MB = 1.24 GB.
 // Capped tables (exact_radius R > 0, the scalable heuristic) keep labels only
-// for a window of (2 R Vmax + 1)^2 cells around the goal plus a bit over one
-// byte of cell distance per passable cell (CellDistances).
+// for the cells within R Vmax moves of the goal (a diamond of 2 r^2 + 2 r + 1
+// cells, r = R Vmax) plus a bit over one byte of cell distance per passable
+// cell (CellDistances).
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
@@ -125,9 +126,12 @@ class DistanceTable {
   };
   std::unique_ptr<std::uint16_t[], FreeDeleter> label_;
   std::size_t size_ = 0;
-  // Capped tables: the cells whose states have labels (a box around the goal).
+  // Capped tables: the cells whose states have labels, a diamond around the
+  // goal (Manhattan distance at most reach = R * Vmax: R steps of at most
+  // Vmax cells), row by row; row_begin[k] is the first cell of row k = dy + reach.
   struct Window {
-    int x0 = 0, y0 = 0, w = 0, h = 0;
+    int cx = 0, cy = 0, reach = 0;
+    std::vector<std::uint32_t> row_begin;
   };
   Window window_;
   bool windowed_ = false;  // labels only for the window's cells (else dense)
