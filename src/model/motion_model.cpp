@@ -32,6 +32,11 @@ MotionModel::MotionModel(const Grid& grid, ModelParams params)
       if (run_[c * 4 + d] > 0) neighbours_[p * 4 + d] = static_cast<std::uint32_t>(passable_index_[c + delta_[d]]);
     }
   }
+  for (int local = 0; local < states_per_cell_; ++local) {
+    const AgentState s = state_at(static_cast<std::uint32_t>(local));  // passable index 0: any cell
+    const int direction = params_.is_cardinal(s.heading) ? params_.direction(s.heading) : -1;
+    local_slots_.push_back(LocalSlot{s.heading, s.speed, static_cast<std::int8_t>(direction)});
+  }
   build_primitives();
 }
 

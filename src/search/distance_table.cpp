@@ -198,10 +198,12 @@ std::uint16_t DistanceTable::get_index(std::uint32_t index) {
   }
   // Capped: states farther than R * Vmax cells are beyond R steps, estimated
   // without touching the labels (the common case for agents far from goal).
-  if (cell_dist_[index / model_->states_per_cell()] > radius_ * model_->vmax()) {
-    complete();  // the estimate's offset comes from the cap
+  const std::uint32_t passable = index / static_cast<std::uint32_t>(model_->states_per_cell());
+  const int cells = cell_dist_[passable];
+  if (cells > radius_ * model_->vmax()) {
+    if (!is_complete()) complete();  // the estimate's offset comes from the cap
     // Not capped: searched to the end before R, so a farther state is unreachable.
-    return capped_ ? estimate(index) : kUnreachable;
+    return capped_ ? estimate_at(index, passable, cells) : kUnreachable;
   }
   const std::uint16_t* l = slot(index);
   if (!l) return capped_ ? estimate(index) : kUnreachable;  // cannot happen within R * Vmax
@@ -229,26 +231,31 @@ void DistanceTable::cap() {
 // order strict: with cells / Vmax two cells tie, and the tie goes to the path
 // with fewer moves (it stopped), which cost throughput in a test.
 std::uint16_t DistanceTable::estimate(std::uint32_t index) const {
-  const int dc = cell_dist_[index / static_cast<std::uint32_t>(model_->states_per_cell())];
+  const std::uint32_t passable = index / static_cast<std::uint32_t>(model_->states_per_cell());
+  return estimate_at(index, passable, cell_dist_[passable]);
+}
+
+// Without AgentState decoding (divisions) where it can: PIBT ranks about a
+// hundred last states per call this way (2,000 agents on warehouse-20-40-10-2-2).
+std::uint16_t DistanceTable::estimate_at(std::uint32_t index, std::uint32_t passable, int cells) const {
   // Unreachable exactly when the full search says so: another component, or
   // a dead end (no free stop path); from any other state the agent can stop,
   // turn on the spot and drive cell by cell.
-  if (dc == kUnreachable) return kUnreachable;
-  const AgentState s = model_->state_at(index);
+  if (cells == kUnreachable) return kUnreachable;
+  const std::uint32_t local = index - passable * static_cast<std::uint32_t>(model_->states_per_cell());
+  const MotionModel::LocalSlot& slot = model_->local_slot(local);
+  const AgentState s{model_->cell_of_passable(passable), slot.heading, slot.speed};
   if (s.speed > 0 && !model_->stop_path_is_free(s)) return kUnreachable;
   if (far_bound_ != nullptr) {  // not labelled within R: at least R + 1 steps
-    const int bound = std::max(radius_ + 1, (*far_bound_)(s, dc, goal_));
+    const int bound = std::max(radius_ + 1, (*far_bound_)(s, cells, goal_));
     return static_cast<std::uint16_t>(std::min(bound, kUnreachable - 1));
   }
   int rank = 2;
-  if (model_->is_cardinal(s.heading)) {
-    const int dir = model_->params().direction(s.heading);
-    if (model_->free_run(s.cell, dir) > 0 &&
-        cell_dist_[model_->passable_index(s.cell + model_->delta(dir))] < dc) {
-      rank = s.speed > 0 ? 0 : 1;
-    }
+  if (slot.direction >= 0) {
+    const std::uint32_t ahead = model_->passable_neighbours(passable)[slot.direction];
+    if (ahead != MotionModel::kNoNeighbour && cell_dist_[ahead] < cells) rank = s.speed > 0 ? 0 : 1;
   }
-  const int d = radius_ + 1 + 3 * std::max(dc - far_offset_, 0) + rank;
+  const int d = radius_ + 1 + 3 * std::max(cells - far_offset_, 0) + rank;
   return static_cast<std::uint16_t>(std::min(d, kUnreachable - 1));
 }
 

@@ -46,6 +46,16 @@ class MotionModel {
            local_index(s.heading, s.speed);
   }
   AgentState state_at(std::uint32_t index) const;
+  // The (heading, speed) of a local slot (index % states_per_cell()) and its
+  // cardinal direction (-1 when the heading is not cardinal), from a table:
+  // the far-field estimate of capped tables reads it per candidate.
+  struct LocalSlot {
+    std::uint8_t heading;
+    std::uint8_t speed;
+    std::int8_t direction;
+  };
+  const LocalSlot& local_slot(std::uint32_t local) const { return local_slots_[local]; }
+  int cell_of_passable(std::uint32_t passable) const { return passable_cells_[passable]; }
   // True when the state is inside the model: passable cell, heading and speed
   // in range, v > 0 only on cardinal headings.
   bool is_valid_state(const AgentState& s) const;
@@ -147,6 +157,7 @@ class MotionModel {
   std::vector<std::int32_t> passable_cells_;  // index -> cell
   std::vector<std::uint8_t> run_;             // cell*4+dir -> free cells ahead (<= Vmax)
   std::vector<std::uint32_t> neighbours_;     // passable index*4+dir -> passable index
+  std::vector<LocalSlot> local_slots_;         // local slot -> heading, speed, direction
   std::vector<std::vector<Primitive>> forward_;
   std::vector<std::vector<Primitive>> reverse_;
   std::vector<std::vector<Primitive>> reverse_by_local_;

@@ -113,6 +113,8 @@ class DistanceTable {
   bool expand_within(More more, const Deadline& deadline);
   void cap();
   std::uint16_t estimate(std::uint32_t index) const;
+  // estimate() of a state whose passable cell index `passable` has cell distance `cells`.
+  std::uint16_t estimate_at(std::uint32_t index, std::uint32_t passable, int cells) const;
 
   const MotionModel* model_;
   AgentState goal_;
