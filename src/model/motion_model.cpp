@@ -1,6 +1,7 @@
 #include "mawpf/model/motion_model.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace mawpf {
 
@@ -31,6 +32,11 @@ MotionModel::MotionModel(const Grid& grid, ModelParams params)
     for (int d = 0; d < 4; ++d) {
       if (run_[c * 4 + d] > 0) neighbours_[p * 4 + d] = static_cast<std::uint32_t>(passable_index_[c + delta_[d]]);
     }
+  }
+  // states_per_cell_ <= 4 * 17 + 4 * 15 (Vmax, Trot <= 16): local slots fit a byte.
+  if (states_per_cell_ > 256) throw std::invalid_argument("MotionModel: Vmax or Trot out of range");
+  for (int h = 0; h < num_headings(); ++h) {
+    for (int v = 0; v <= params_.vmax; ++v) local_of_.push_back(static_cast<std::uint8_t>(local_formula(h, v)));
   }
   for (int local = 0; local < states_per_cell_; ++local) {
     const AgentState s = state_at(static_cast<std::uint32_t>(local));  // passable index 0: any cell

@@ -142,7 +142,13 @@ class MotionModel {
 
  private:
   int slot(int heading, int speed) const { return heading * (params_.vmax + 1) + speed; }
+  // From a table where (heading, speed) is in range: index() is on every hot
+  // path (rankings, path checks, table reads), and the formula divides twice.
   int local_index(int heading, int speed) const {
+    if (heading < num_headings() && speed <= params_.vmax) return local_of_[slot(heading, speed)];
+    return local_formula(heading, speed);
+  }
+  int local_formula(int heading, int speed) const {
     if (heading % params_.trot == 0) return (heading / params_.trot) * (params_.vmax + 1) + speed;
     return 4 * (params_.vmax + 1) + heading - heading / params_.trot - 1;
   }
@@ -158,6 +164,7 @@ class MotionModel {
   std::vector<std::uint8_t> run_;             // cell*4+dir -> free cells ahead (<= Vmax)
   std::vector<std::uint32_t> neighbours_;     // passable index*4+dir -> passable index
   std::vector<LocalSlot> local_slots_;         // local slot -> heading, speed, direction
+  std::vector<std::uint8_t> local_of_;          // slot(heading, speed) -> local slot
   std::vector<std::vector<Primitive>> forward_;
   std::vector<std::vector<Primitive>> reverse_;
   std::vector<std::vector<Primitive>> reverse_by_local_;
