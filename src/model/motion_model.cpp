@@ -39,7 +39,7 @@ MotionModel::MotionModel(const Grid& grid, ModelParams params)
     for (int v = 0; v <= params_.vmax; ++v) local_of_.push_back(static_cast<std::uint8_t>(local_formula(h, v)));
   }
   for (int local = 0; local < states_per_cell_; ++local) {
-    const AgentState s = state_at(static_cast<std::uint32_t>(local));  // passable index 0: any cell
+    const AgentState s = local_state(local);
     const int direction = params_.is_cardinal(s.heading) ? params_.direction(s.heading) : -1;
     local_slots_.push_back(LocalSlot{s.heading, s.speed, static_cast<std::int8_t>(direction)});
   }
@@ -96,16 +96,20 @@ void MotionModel::build_primitives() {
 }
 
 AgentState MotionModel::state_at(std::uint32_t index) const {
-  const int cell = passable_cells_[index / states_per_cell_];
-  const int local = static_cast<int>(index % states_per_cell_);
+  const std::uint32_t passable = index / static_cast<std::uint32_t>(states_per_cell_);
+  const LocalSlot& slot = local_slots_[index - passable * static_cast<std::uint32_t>(states_per_cell_)];
+  return AgentState{passable_cells_[passable], slot.heading, slot.speed};
+}
+
+AgentState MotionModel::local_state(int local) const {
   const int cardinal_slots = 4 * (params_.vmax + 1);
   if (local < cardinal_slots) {
-    return AgentState{cell, static_cast<std::uint8_t>((local / (params_.vmax + 1)) * params_.trot),
+    return AgentState{0, static_cast<std::uint8_t>((local / (params_.vmax + 1)) * params_.trot),
                       static_cast<std::uint8_t>(local % (params_.vmax + 1))};
   }
   const int k = local - cardinal_slots;  // k = d*(Trot-1) + (r-1)
   const int d = k / (params_.trot - 1), r = k % (params_.trot - 1) + 1;
-  return AgentState{cell, static_cast<std::uint8_t>(d * params_.trot + r), 0};
+  return AgentState{0, static_cast<std::uint8_t>(d * params_.trot + r), 0};
 }
 
 bool MotionModel::is_valid_state(const AgentState& s) const {

@@ -136,22 +136,12 @@ void DistanceTable::expand_one() {
   frontier_.pop_front();
   ++expansions_;
   const auto next_label = static_cast<std::uint16_t>(current_label + 1);
-  // The hot loop of every table: predecessors straight from the dense index,
-  // without building AgentStates (same transitions as for_each_predecessor).
-  const int per_cell = model_->states_per_cell();
-  const int cell = model_->cell_of_index(current);
-  for (const Primitive& p : model_->reverse_primitives_of_local(static_cast<int>(current % per_cell))) {
-    int from_cell = cell;
-    if (p.move > 0) {
-      if (model_->free_run(cell, (p.direction + 2) & 3) < p.move) continue;
-      from_cell -= p.move * model_->delta(p.direction);
-    }
-    const std::uint32_t prev = static_cast<std::uint32_t>(model_->passable_index(from_cell)) * per_cell + p.local;
+  model_->for_each_predecessor_index(current, [&](std::uint32_t prev, std::uint32_t) {
     std::uint16_t& label = *slot(prev);
-    if (label != 0) continue;
+    if (label != 0) return;
     label = next_label;
     frontier_.push_back(prev);
-  }
+  });
   if (frontier_.empty()) frontier_.shrink_to_fit();
 }
 
@@ -169,21 +159,12 @@ void DistanceTable::expand_guided() {
   guide_.close(current);
   ++expansions_;
   const std::uint16_t next_label = static_cast<std::uint16_t>(label_[current] + 1);
-  const int per_cell = model_->states_per_cell();
-  const int cell = model_->cell_of_index(current);
-  for (const Primitive& p : model_->reverse_primitives_of_local(static_cast<int>(current % per_cell))) {
-    int from_cell = cell;
-    if (p.move > 0) {
-      if (model_->free_run(cell, (p.direction + 2) & 3) < p.move) continue;
-      from_cell -= p.move * model_->delta(p.direction);
-    }
-    const auto passable = static_cast<std::uint32_t>(model_->passable_index(from_cell));
-    const std::uint32_t prev = passable * per_cell + p.local;
+  model_->for_each_predecessor_index(current, [&](std::uint32_t prev, std::uint32_t passable) {
     std::uint16_t& label = label_[prev];
-    if (label != 0 && label <= next_label) continue;  // closed ones have their least label
+    if (label != 0 && label <= next_label) return;  // closed ones have their least label
     label = next_label;
     guide_.push(prev, passable, next_label - 1);
-  }
+  });
 }
 
 std::uint16_t DistanceTable::get_index(std::uint32_t index) {

@@ -94,6 +94,23 @@ class MotionModel {
       f(AgentState{s.cell + p.move * delta_[dir & 3], p.heading, p.speed});
     }
   }
+  // As for_each_predecessor, straight on dense indices without building
+  // AgentStates (the hot loop of every distance table): calls f(prev,
+  // passable index of prev's cell) for every state with a legal, passable
+  // step into the state of dense index `to`.
+  template <class F>
+  void for_each_predecessor_index(std::uint32_t to, F&& f) const {
+    const int cell = cell_of_index(to);
+    for (const Primitive& p : reverse_primitives_of_local(static_cast<int>(to % states_per_cell_))) {
+      int from_cell = cell;
+      if (p.move > 0) {
+        if (free_run(cell, (p.direction + 2) & 3) < p.move) continue;
+        from_cell -= p.move * delta_[p.direction];
+      }
+      const auto passable = static_cast<std::uint32_t>(passable_index_[from_cell]);
+      f(passable * static_cast<std::uint32_t>(states_per_cell_) + p.local, passable);
+    }
+  }
   // Calls f(prev) for every state with a legal, passable step into s.
   template <class F>
   void for_each_predecessor(const AgentState& s, F&& f) const {
@@ -148,6 +165,7 @@ class MotionModel {
     if (heading < num_headings() && speed <= params_.vmax) return local_of_[slot(heading, speed)];
     return local_formula(heading, speed);
   }
+  AgentState local_state(int local) const;  // the formula behind local_slots_ (cell 0)
   int local_formula(int heading, int speed) const {
     if (heading % params_.trot == 0) return (heading / params_.trot) * (params_.vmax + 1) + speed;
     return 4 * (params_.vmax + 1) + heading - heading / params_.trot - 1;

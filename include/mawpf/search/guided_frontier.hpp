@@ -26,7 +26,6 @@ class GuidedFrontier {
  public:
   // False when the map is too large for 16-bit h: use breadth-first order.
   bool start(const MotionModel& model, int focus_cell);
-  std::uint16_t h_of_passable(std::uint32_t passable) const { return h_[passable]; }
   bool closed(std::uint32_t s) const { return (closed_[s >> 6] >> (s & 63)) & 1; }
   void close(std::uint32_t s) { closed_[s >> 6] |= std::uint64_t{1} << (s & 63); }
   // The goal state (passable index of its cell) at g = 0: the first entry, which sets f.
