@@ -63,7 +63,8 @@ TEST_F(CliTest, LacamEndgameFlagsSolveAndValidate) {
     const CliRun solve = mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "2", "--solver", "lacam", "--endgame", on,
                                     "--endgame-patience", "1", "--endgame-max-agents", "2", "--endgame-radius", "3",
                                     "--endgame-region-agents", "10", "--endgame-iterations", "5",
-                                    "--endgame-wide-budget", "1000", "-o", result});
+                                    "--endgame-wide-budget", "1000", "--endgame-max-agents-share", "0.5",
+                                    "--restart-after-descent", on, "-o", result});
     ASSERT_EQ(solve.code, 0) << solve.err;
     const CliRun check = mawpf_cli({"validate", "-m", map, result, "-i", scen});
     EXPECT_EQ(check.code, 0) << check.out << check.err;
@@ -145,6 +146,12 @@ TEST_F(CliTest, BadInputGetsExitCodeTwoAndOneLine) {
                    {"--restart-patience does not apply"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--restart-patience", "0"}),
                    {"--restart-patience"});
+  expect_bad_input(
+      mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--endgame-max-agents-share", "2"}),
+      {"--endgame-max-agents-share"});
+  expect_bad_input(
+      mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--restart-after-descent", "yes"}),
+      {"--restart-after-descent"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--free-pass-after", "-1"}),
                    {"--free-pass-after"});
   expect_bad_input(mawpf_cli({"solve", "-m", map, "-i", scen, "-N", "1", "--solver", "pp", "--endgame", "1"}),

@@ -102,6 +102,25 @@ TEST(Endgame, LacamSplicesTheEndgameDeterministically) {
   EXPECT_EQ(a.plan, b.plan);
 }
 
+// The share of the fleet stands in for endgame_max_agents when it is more:
+// 1.0 of 40 agents is the same limit as endgame_max_agents = 40.
+TEST(Endgame, AShareOfTheFleetRaisesTheAgentLimit) {
+  Instance instance = generate_instance(shared_map("random-32-32-20"), 40, ModelParams{}, 6);
+  SolveOptions by_count = endgame_options(3);
+  by_count.params.lacam.endgame_patience = 1;
+  by_count.params.lacam.endgame_max_agents = 40;
+  by_count.params.lacam.endgame_max_agents_share = 0;
+  SolveOptions by_share = by_count;
+  by_share.params.lacam.endgame_max_agents = 1;
+  by_share.params.lacam.endgame_max_agents_share = 1.0;
+  const Result a = lacam::solve(instance, by_count);
+  const Result b = lacam::solve(instance, by_share);
+  testing::expect_solved_and_valid(instance, b);
+  EXPECT_GT(stat(b, "endgame_agents"), 0);
+  EXPECT_EQ(a.plan, b.plan);
+  EXPECT_EQ(stat(a, "endgame_attempts"), stat(b, "endgame_attempts"));
+}
+
 // Off: no endgame statistics, and the plan is LaCAM's alone.
 TEST(Endgame, OffLeavesLacamAlone) {
   Instance instance = generate_instance(shared_map("random-32-32-20"), 40, ModelParams{}, 6);

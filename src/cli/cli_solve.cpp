@@ -110,6 +110,11 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
                          "from the start (doubles each time)")
               ->transform(strict_int(1, 1 << 30)),
           {"lacam"});
+  tunable(app.add_option("--restart-after-descent", f.params.lacam.restart_after_descent,
+                         "lacam: the restart patience is at least the PIBT calls from the last "
+                         "(re)start to the best node (0|1)")
+              ->transform(strict_switch()),
+          {"lacam"});
   tunable(app.add_option("--endgame", f.params.lacam.endgame,
                          "lacam: solve the region around the last agents away from their goals on its own (LaCAM, "
                          "then LNS2) every --endgame-patience PIBT calls (1) or not (0)")->transform(strict_switch()),
@@ -117,6 +122,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   tunable(app.add_option("--endgame-max-agents", f.params.lacam.endgame_max_agents,
                          "lacam: agents away from their goals at most for an endgame attempt")
               ->transform(strict_int(1, 1 << 20)),
+          {"lacam"});
+  tunable(app.add_option("--endgame-max-agents-share", f.params.lacam.endgame_max_agents_share,
+                         "lacam: ... or this share of the agents, whichever is more")
+              ->transform(strict_double(0.0, 1.0)),
           {"lacam"});
   tunable(app.add_option("--endgame-patience", f.params.lacam.endgame_patience,
                          "lacam: PIBT calls without a configuration nearer the goals before an endgame attempt "

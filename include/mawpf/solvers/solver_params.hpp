@@ -113,6 +113,10 @@ struct LacamParams {
   // About half a second of generator work here (--restart-patience). 150,000
   // since the endgame (300,000 before; docs/decisions.md, "The endgame").
   long long initial_patience = 150000;
+  // The patience is also at least the PIBT calls the search spent from its
+  // last (re)start to its best node: what the restart throws away
+  // (docs/decisions.md, "Restart after the descent").
+  bool restart_after_descent = false;
   // After the first solution, improve SoC until the deadline (or anytime_iterations).
   bool anytime = false;
   AnytimeMode anytime_mode = AnytimeMode::kBoth;
@@ -215,6 +219,10 @@ struct LacamParams {
   // else by LNS2 (endgame_iterations at most).
   bool endgame = true;
   int endgame_max_agents = 16;
+  // ... or this share of the fleet, whichever is more (the jams of a large
+  // fleet leave more agents away: 89 of 4,000; docs/decisions.md, "The
+  // endgame at large fleets"). 1/32: 16 up to 512 agents.
+  double endgame_max_agents_share = 1.0 / 32;
   long long endgame_patience = 20000;
   int endgame_max_doublings = 20;  // of the wait after failed attempts
   int endgame_radius = 2;

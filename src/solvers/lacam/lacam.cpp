@@ -102,7 +102,9 @@ std::int32_t Search::add_node(const std::vector<Config>& edge, std::int32_t pare
 }
 
 void Search::watch_progress(std::int32_t created) {
-  since_best_ += generator_.stats().pibt_calls - calls_seen_ + 1;
+  const long long spent = generator_.stats().pibt_calls - calls_seen_ + 1;
+  since_best_ += spent;
+  since_restart_ += spent;
   calls_seen_ = generator_.stats().pibt_calls;
   if (created >= 0) {
     const std::uint32_t* p = packed(created);
@@ -112,12 +114,20 @@ void Search::watch_progress(std::int32_t created) {
       best_h_ = h;
       best_id_ = created;
       since_best_ = 0;
+      descent_ = since_restart_;
     }
   }
-  if (since_best_ <= patience_ || nodes_[0].exhausted()) return;
+  // A restart costs about the descent to the best node again: at 6,000 agents
+  // on warehouse-20-40-10-2-2 one threw away 50 s of search with 5,295 agents
+  // at their goals after a second without progress.
+  const long long wait =
+      options_->params.lacam.restart_after_descent ? std::max(patience_, descent_) : patience_;
+  if (since_best_ <= wait || nodes_[0].exhausted()) return;
   open_.push_back(0);
   ++restarts_;
   since_best_ = 0;
+  since_restart_ = 0;
+  descent_ = 0;
   patience_ *= 2;
   best_h_ = std::numeric_limits<long long>::max();
   best_id_ = -1;
@@ -125,14 +135,16 @@ void Search::watch_progress(std::int32_t created) {
 
 // The endgame (endgame.hpp) from the best node, once every endgame_patience
 // PIBT calls (doubling with each attempt that added nothing) while that node
-// has at most endgame_max_agents agents away from their goals. True when it
+// has at most endgame_max_agents agents away from their goals (or the share
+// endgame_max_agents_share of them, if more). True when it
 // added a node, which is then the top of the stack.
 bool Search::try_endgame() {
   const long long calls = generator_.stats().pibt_calls;
   if (!endgame_ || best_id_ < 0 || calls < endgame_next_) return false;
   const LacamParams& params = options_->params.lacam;
   endgame_next_ = calls + (params.endgame_patience << std::min(endgame_failures_, params.endgame_max_doublings));
-  if (agents_away(best_id_) > params.endgame_max_agents) return false;
+  const auto share = static_cast<int>(params.endgame_max_agents_share * n_);
+  if (agents_away(best_id_) > std::max(params.endgame_max_agents, share)) return false;
   Config q;
   unpack(packed(best_id_), q);
   std::vector<Config> steps = endgame_->plan(q, endgame_attempt_++, options_->deadline);

@@ -136,9 +136,13 @@ class Search {
   // Restarts on stagnation: when `patience_` PIBT calls pass without a new
   // node of smaller h (sum of distances to goal), the root is pushed on top
   // of the stack again (the explored table and all nodes are kept, so the
-  // search stays complete); the patience doubles after each restart.
+  // search stays complete); the patience doubles after each restart. With
+  // LacamParams::restart_after_descent it is also at least `descent_`, the
+  // PIBT calls from the last (re)start to the best node.
   long long patience_ = 0;  // LacamParams::initial_patience at first
   long long since_best_ = 0;
+  long long since_restart_ = 0;
+  long long descent_ = 0;
   long long calls_seen_ = 0;
   long long best_h_ = std::numeric_limits<long long>::max();
   long long restarts_ = 0;
