@@ -40,6 +40,8 @@ struct SolveFlags {
 // Registers every flag of `mawpf solve` except its files and count (-m, -i,
 // -N, -o) on `app`, bound to `f` (which must outlive the parse and the check).
 void add_solve_setup_flags(CLI::App& app, SolveFlags& f);
+// Its part for the solvers' parameters (cli_solver_flags.cpp).
+void add_solver_flags(CLI::App& app, SolveFlags& f);
 // The checks after parsing: solver name, solver-specific flags, -N, -t (UsageError).
 void check_solve_flags(const SolveFlags& f);
 // The instance of -m, -i, -N, --seed and the model flags, as `mawpf solve` reads it.
