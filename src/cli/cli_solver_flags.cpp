@@ -120,7 +120,7 @@ void add_pibt_flags(CLI::App& app, SolveFlags& f) {
               pibt_like);
 }
 
-// LaCAM: the search, its restarts and its endgame.
+// LaCAM: the search and its restarts.
 void add_lacam_flags(CLI::App& app, SolveFlags& f) {
   tunable_for(
       f,
@@ -156,6 +156,10 @@ void add_lacam_flags(CLI::App& app, SolveFlags& f) {
                              "(re)start to the best node (0|1)")
                   ->transform(strict_switch()),
               {"lacam"});
+}
+
+// LaCAM's endgame.
+void add_endgame_flags(CLI::App& app, SolveFlags& f) {
   tunable_for(f,
               app.add_option("--endgame", f.params.lacam.endgame,
                              "lacam: solve the region around the last agents away from their goals "
@@ -259,6 +263,11 @@ void add_anytime_flags(CLI::App& app, SolveFlags& f) {
              "lacam --anytime: the two refiners share one plan through a log of changes (1) "
              "or exchange plans after each epoch (0)")
           ->transform(strict_switch()));
+}
+
+// lacam --anytime: the refiners' tables and threads.
+void add_refiner_flags(CLI::App& app, SolveFlags& f) {
+  auto anytime_option = [&f](CLI::Option* opt) { tunable_for(f, opt, {"lacam"}); };
   anytime_option(
       app.add_option(
              "--refine-lazy-tables", f.params.lacam.refine_lazy_tables,
@@ -289,6 +298,11 @@ void add_anytime_flags(CLI::App& app, SolveFlags& f) {
              "--refine-epoch-ms", f.params.lacam.refine_epoch_ms,
              "lacam --anytime: ms between the two refiners' exchanges of plans (--refine-parallel)")
           ->transform(strict_double(1.0, 1e6)));
+}
+
+// lacam --anytime: the refiners' neighbourhoods and replanning searches.
+void add_refine_search_flags(CLI::App& app, SolveFlags& f) {
+  auto anytime_option = [&f](CLI::Option* opt) { tunable_for(f, opt, {"lacam"}); };
   anytime_option(
       app.add_option(
              "--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
@@ -367,7 +381,10 @@ void add_solver_flags(CLI::App& app, SolveFlags& f) {
   add_pp_flags(app, f);
   add_pibt_flags(app, f);
   add_lacam_flags(app, f);
+  add_endgame_flags(app, f);
   add_anytime_flags(app, f);
+  add_refiner_flags(app, f);
+  add_refine_search_flags(app, f);
   add_lns2_flags(app, f);
 }
 
