@@ -23,6 +23,11 @@ void tunable_for(SolveFlags& f, CLI::Option* opt, std::set<std::string> solvers)
   bind_to(f, opt->capture_default_str(), std::move(solvers));
 }
 
+// Registers a tunable of lacam --anytime (lacam only).
+auto anytime_option_for(SolveFlags& f) {
+  return [&f](CLI::Option* opt) { tunable_for(f, opt, {"lacam"}); };
+}
+
 // The distance tables (every solver).
 void add_table_flags(CLI::App& app, SolveFlags& f) {
   app.add_option(
@@ -224,8 +229,7 @@ void add_endgame_flags(CLI::App& app, SolveFlags& f) {
 
 // lacam --anytime.
 void add_anytime_flags(CLI::App& app, SolveFlags& f) {
-  // The tunables of lacam --anytime.
-  auto anytime_option = [&f](CLI::Option* opt) { tunable_for(f, opt, {"lacam"}); };
+  const auto anytime_option = anytime_option_for(f);
   bind_to(
       f,
       app.add_flag("--anytime", f.params.lacam.anytime,
@@ -267,7 +271,7 @@ void add_anytime_flags(CLI::App& app, SolveFlags& f) {
 
 // lacam --anytime: the refiners' tables and threads.
 void add_refiner_flags(CLI::App& app, SolveFlags& f) {
-  auto anytime_option = [&f](CLI::Option* opt) { tunable_for(f, opt, {"lacam"}); };
+  const auto anytime_option = anytime_option_for(f);
   anytime_option(
       app.add_option(
              "--refine-lazy-tables", f.params.lacam.refine_lazy_tables,
@@ -302,7 +306,7 @@ void add_refiner_flags(CLI::App& app, SolveFlags& f) {
 
 // lacam --anytime: the refiners' neighbourhoods and replanning searches.
 void add_refine_search_flags(CLI::App& app, SolveFlags& f) {
-  auto anytime_option = [&f](CLI::Option* opt) { tunable_for(f, opt, {"lacam"}); };
+  const auto anytime_option = anytime_option_for(f);
   anytime_option(
       app.add_option(
              "--refine-wait-jumps", f.params.lacam.refine_wait_jumps,
