@@ -56,7 +56,7 @@ struct PibtParams {
   int push_limit = -1;
   // Budget of the cache of candidate paths per start state (HorizonPaths);
   // the oldest entries are dropped beyond it.
-  int candidate_cache_mb = 512;
+  int candidate_cache_mb = 16;
   // Nested PIBT calls allowed in one whole generation (all top-level calls
   // together; each top-level call gets min(subtree_budget, what is left)); 0:
   // no limit. Deterministic, unlike a time budget. The lifelong planner sets
