@@ -336,6 +336,33 @@ TEST(DistanceTable, GuidedTableMatchesBreadthFirstOnEveryState) {
   EXPECT_EQ(guided.get(at(*split, 6, 0, 0, 0)), DistanceTable::kUnreachable);
 }
 
+// A guided table asked first for a state no search reaches completes its
+// search inside that query (the open list may end with stale entries of
+// states closed already); the answer then comes from the final labels.
+TEST(DistanceTable, GuidedTableCompletesInsideAQueryForAnUnreachableState) {
+  auto grid = testing::shared_map("random-32-32-20");
+  for (auto [vmax, trot] : {std::pair{2, 2}, {1, 1}, {3, 3}}) {
+    ModelParams p;
+    p.vmax = vmax;
+    p.trot = trot;
+    const Instance instance = generate_instance(grid, 12, p, 21 + vmax);
+    const MotionModel& m = *instance.model;
+    for (int i = 0; i < instance.num_agents(); ++i) {
+      DistanceTable bfs(m, instance.goals[i]);
+      bfs.complete();
+      std::uint32_t unreachable = m.num_states();
+      for (std::uint32_t s = 0; s < m.num_states() && unreachable == m.num_states(); ++s) {
+        if (bfs.get(m.state_at(s)) == DistanceTable::kUnreachable) unreachable = s;
+      }
+      ASSERT_LT(unreachable, m.num_states());
+      DistanceTable guided(m, instance.goals[i], 0, instance.starts[i].cell);
+      EXPECT_EQ(guided.get(m.state_at(unreachable)), DistanceTable::kUnreachable);
+      EXPECT_TRUE(guided.is_complete());
+      EXPECT_EQ(guided.get(instance.starts[i]), bfs.get(instance.starts[i]));
+    }
+  }
+}
+
 // The guided warm-up labels every state within c*_i + margin on a way from
 // the start (distance to the goal + ceil(cells from the start / Vmax)), and
 // far fewer states than the breadth-first one.

@@ -168,8 +168,10 @@ void DistanceTable::expand_guided() {
 
 std::uint16_t DistanceTable::get_index(std::uint32_t index) {
   if (guided_) {
-    while (!guide_.closed(index) && !is_complete()) expand_guided();
-    return guide_.closed(index) ? static_cast<std::uint16_t>(label_[index] - 1) : kUnreachable;
+    // The search may complete here (expand_guided releases the open list and
+    // leaves the labels final): then the labels below answer.
+    while (guided_ && !guide_.closed(index)) expand_guided();
+    if (guided_) return static_cast<std::uint16_t>(label_[index] - 1);
   }
   if (radius_ == 0) {
     // Distances are final once assigned (BFS layers), so stop as soon as set.
