@@ -63,11 +63,6 @@ struct CandidateSet {
 
   std::size_t size() const { return moves.size(); }
   const AgentState& first(std::size_t k) const { return firsts[first_of[k]]; }
-  // Writes the L node ids of candidate k to out[0..L), first step first.
-  void chain(std::size_t k, std::uint32_t* out) const {
-    std::uint32_t at = leaf[k];
-    for (int t = horizon; t-- > 0; at = nodes[at].parent) out[t] = at;
-  }
   std::size_t bytes() const;
 };
 
@@ -84,7 +79,6 @@ class CandidateView {
   std::uint32_t parent(std::uint32_t node) const { return set_->nodes[node].parent; }
   std::uint32_t leaf(std::size_t k) const { return set_->leaf[k]; }
   AgentState first(std::size_t k) const { return placed(set_->first(k)); }
-  void chain(std::size_t k, std::uint32_t* out) const { set_->chain(k, out); }
   int moves(std::size_t k) const { return set_->moves[k]; }
   // MotionModel::index of candidate k's last state.
   std::uint32_t last_index(std::size_t k) const { return model_->index(state(set_->leaf[k])); }
