@@ -72,7 +72,25 @@ TEST(DistanceTable, LazyBackwardSearchMatchesForwardSearchOnASharedMap) {
     EXPECT_FALSE(table.is_complete());  // lazy: it stopped early
     table.complete();
     EXPECT_TRUE(table.is_complete());
-    EXPECT_LE(table.bytes(), m.num_states() * 2 + 64);
+    EXPECT_LE(table.bytes(), m.num_states() + m.num_states() / m.states_per_cell() * 2 + 64);
+  }
+}
+
+// Distances above 255 (one byte holds a label's offset from its cell's
+// base, LabelStore): a 700-cell corridor, against the forward search.
+TEST(DistanceTable, DistancesBeyondOneByteAreExact) {
+  auto grid = inline_map(std::string(700, '.'));
+  MotionModel m(*grid, ModelParams{});
+  const AgentState goal = at(*grid, 0, 0, 0, 0);
+  for (const bool guided : {false, true}) {
+    DistanceTable table(m, goal, 0, guided ? 699 : -1);
+    for (int x : {699, 650, 511, 300, 2}) {
+      for (int heading : {0, 2, 4}) {
+        const AgentState s = at(*grid, x, 0, heading, 0);
+        EXPECT_EQ(table.get(s), forward_distance(m, s, goal)) << "x " << x << " heading " << heading;
+      }
+    }
+    EXPECT_GT(table.get(at(*grid, 699, 0, 0, 0)), 300);
   }
 }
 

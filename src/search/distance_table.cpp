@@ -13,7 +13,7 @@ DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal, i
   allocate(exact_radius);
   start_search(goal.cell);
   const std::uint32_t g = model.index(goal);
-  *slot(g) = 1;
+  labels_.set(slot(g), 1);
   guided_ = radius_ == 0 && focus_cell >= 0 && guide_.start(model, focus_cell);
   if (guided_) {
     guide_.seed(g, static_cast<std::uint32_t>(model.passable_index(goal.cell)));
@@ -51,8 +51,7 @@ void DistanceTable::allocate(int exact_radius) {
       begin += static_cast<std::uint32_t>(2 * (r - std::abs(k - r)) + 1);
     }
   }
-  label_.reset(static_cast<std::uint16_t*>(std::calloc(size_, sizeof(std::uint16_t))));
-  if (!label_) throw std::bad_alloc();
+  labels_.allocate(size_, model_->states_per_cell());
 }
 
 void DistanceTable::place_window(int goal_cell) {
@@ -62,22 +61,22 @@ void DistanceTable::place_window(int goal_cell) {
   window_.cy = grid.y(goal_cell);
 }
 
-std::uint16_t* DistanceTable::slot(std::uint32_t index) const {
-  if (!windowed_) return label_.get() + index;
+std::size_t DistanceTable::slot(std::uint32_t index) const {
+  if (!windowed_) return index;
   const int per_cell = model_->states_per_cell();
   const int cell = model_->cell_of_index(index);
   const Grid& grid = model_->grid();
   const int dx = grid.x(cell) - window_.cx, dy = grid.y(cell) - window_.cy;
   const int half = window_.reach - std::abs(dy);  // the row's cells: |dx| <= half
-  if (half < 0 || std::abs(dx) > half) return nullptr;
+  if (half < 0 || std::abs(dx) > half) return LabelStore::kNone;
   const std::size_t at = window_.row_begin[dy + window_.reach] + static_cast<std::size_t>(dx + half);
-  return label_.get() + at * per_cell + index % per_cell;
+  return at * per_cell + index % per_cell;
 }
 
 bool DistanceTable::known(std::uint32_t index) const {
   if (guided_) return guide_.closed(index);
-  const std::uint16_t* l = slot(index);
-  return l && *l != 0;
+  const std::size_t at = slot(index);
+  return at != LabelStore::kNone && labels_.reached(at);
 }
 
 bool DistanceTable::labelled(const AgentState& s) const { return known(model_->index(s)); }
@@ -89,13 +88,12 @@ void DistanceTable::reset(AtRestIn goal) {
     // Only states within R steps were labelled, so only cells within R * Vmax
     // moves of the old goal: clearing those beats a fill of the whole table
     // (memory bandwidth on the benchmark VM made the fill a tenth of a build).
-    const int per_cell = model_->states_per_cell();
     const int reach = radius_ * model_->vmax();
     for (std::size_t i = 0; i < cell_dist_.size(); ++i) {
-      if (cell_dist_[i] <= reach) std::fill_n(label_.get() + i * per_cell, per_cell, std::uint16_t{0});
+      if (cell_dist_[i] <= reach) labels_.clear_cell(i);
     }
   } else {
-    std::fill(label_.get(), label_.get() + size_, std::uint16_t{0});
+    labels_.clear();
   }
   start(goal);
 }
@@ -113,7 +111,7 @@ void DistanceTable::start(AtRestIn goal) {
   start_search(goal.cell);
   for (int h = 0; h < model_->num_headings(); ++h) {
     const std::uint32_t g = model_->index(AgentState{goal.cell, static_cast<std::uint8_t>(h), 0});
-    *slot(g) = 1;  // distance 0
+    labels_.set(slot(g), 1);  // distance 0
     frontier_.push_back(g);
   }
 }
@@ -124,7 +122,7 @@ void DistanceTable::expand_one() {
     return;
   }
   const std::uint32_t current = frontier_.front();
-  const std::uint16_t current_label = *slot(current);
+  const std::uint16_t current_label = labels_.get(slot(current));
   // Labels are distance + 1, so the first state at distance R ends the search.
   // Expanded states are nearer than R, so their predecessors (one step, at
   // most Vmax cells) lie in the window.
@@ -136,9 +134,9 @@ void DistanceTable::expand_one() {
   ++expansions_;
   const auto next_label = static_cast<std::uint16_t>(current_label + 1);
   model_->for_each_predecessor_index(current, [&](std::uint32_t prev, std::uint32_t) {
-    std::uint16_t& label = *slot(prev);
-    if (label != 0) return;
-    label = next_label;
+    const std::size_t at = slot(prev);
+    if (labels_.reached(at)) return;
+    labels_.set(at, next_label);
     frontier_.push_back(prev);
   });
   if (frontier_.empty()) frontier_.shrink_to_fit();
@@ -157,11 +155,11 @@ void DistanceTable::expand_guided() {
   }
   guide_.close(current);
   ++expansions_;
-  const std::uint16_t next_label = static_cast<std::uint16_t>(label_[current] + 1);
+  const std::uint16_t next_label = static_cast<std::uint16_t>(labels_.get(current) + 1);
   model_->for_each_predecessor_index(current, [&](std::uint32_t prev, std::uint32_t passable) {
-    std::uint16_t& label = label_[prev];
+    const std::uint16_t label = labels_.get(prev, passable);  // dense: the cell slot is the passable index
     if (label != 0 && label <= next_label) return;  // closed ones have their least label
-    label = next_label;
+    labels_.set(prev, passable, next_label);
     guide_.push(prev, passable, next_label - 1);
   });
 }
@@ -171,12 +169,12 @@ std::uint16_t DistanceTable::get_index(std::uint32_t index) {
     // The search may complete here (expand_guided releases the open list and
     // leaves the labels final): then the labels below answer.
     while (guided_ && !guide_.closed(index)) expand_guided();
-    if (guided_) return static_cast<std::uint16_t>(label_[index] - 1);
+    if (guided_) return static_cast<std::uint16_t>(labels_.get(index) - 1);
   }
   if (radius_ == 0) {
     // Distances are final once assigned (BFS layers), so stop as soon as set.
-    while (label_[index] == 0 && !is_complete()) expand_one();
-    return label_[index] == 0 ? kUnreachable : static_cast<std::uint16_t>(label_[index] - 1);
+    while (!labels_.reached(index) && !is_complete()) expand_one();
+    return labels_.reached(index) ? static_cast<std::uint16_t>(labels_.get(index) - 1) : kUnreachable;
   }
   // Capped: states farther than R * Vmax cells are beyond R steps, estimated
   // without touching the labels (the common case for agents far from goal).
@@ -187,11 +185,11 @@ std::uint16_t DistanceTable::get_index(std::uint32_t index) {
     // Not capped: searched to the end before R, so a farther state is unreachable.
     return capped_ ? estimate_at(index, passable, cells) : kUnreachable;
   }
-  const std::uint16_t* l = slot(index);
-  if (!l) return capped_ ? estimate(index) : kUnreachable;  // cannot happen within R * Vmax
-  while (*l == 0 && !is_complete()) expand_one();
-  if (*l == 0) return capped_ ? estimate(index) : kUnreachable;
-  return static_cast<std::uint16_t>(*l - 1);
+  const std::size_t at = slot(index);
+  if (at == LabelStore::kNone) return capped_ ? estimate(index) : kUnreachable;  // cannot happen within R * Vmax
+  while (!labels_.reached(at) && !is_complete()) expand_one();
+  if (!labels_.reached(at)) return capped_ ? estimate(index) : kUnreachable;
+  return static_cast<std::uint16_t>(labels_.get(at) - 1);
 }
 
 // The frontier holds exactly the states at distance R (none of them expanded
@@ -275,7 +273,7 @@ bool DistanceTable::label_within(int distance, const Deadline& deadline) {
   // The frontier front has the least distance (BFS): expanding every state
   // nearer than `distance` labels every state at `distance`.
   if (guided_) return expand_within([&] { return !is_complete() && guide_.front_f() <= distance; }, deadline);
-  return expand_within([&] { return !is_complete() && *slot(frontier_.front()) <= distance; }, deadline);
+  return expand_within([&] { return !is_complete() && labels_.get(slot(frontier_.front())) <= distance; }, deadline);
 }
 
 void DistanceTable::complete() {
@@ -287,7 +285,7 @@ bool DistanceTable::complete_within(const Deadline& deadline) {
 }
 
 std::size_t DistanceTable::bytes() const {
-  return size_ * sizeof(std::uint16_t) + frontier_.size() * sizeof(std::uint32_t) + cell_dist_.bytes() +
+  return labels_.bytes() + frontier_.size() * sizeof(std::uint32_t) + cell_dist_.bytes() +
          lane_dist_.bytes() + (guided_ ? guide_.bytes() : 0);
 }
 

@@ -3,11 +3,12 @@
 // backward breadth-first search over reversed transitions (SPEC 5). The search
 // is lazy: it runs only as far as the queried states need, and resumes later.
 //
-// Memory: one uint16_t per state of the dense state index (passable cells x
-// states per cell), i.e. 2 bytes per state (address space; pages become
+// Memory: one byte per state of the dense state index (passable cells x
+// states per cell) and two per cell (LabelStore; address space, pages become
 // resident as the search reaches them), plus the BFS frontier, which is
 // released when the search completes. 1000 agents on warehouse-20-40-10-2-2
-// (620,096 states at Vmax=2, Trot=2) cost 1000 x 1.24 MB = 1.24 GB.
+// (620,096 states at Vmax=2, Trot=2) cost 1000 x 0.70 MB = 0.70 GB (2 bytes
+// per state, 1.24 MB per agent, until the fifteenth session).
 // Capped tables (exact_radius R > 0, the scalable heuristic) keep labels only
 // for the cells within R Vmax moves of the goal (a diamond of 2 r^2 + 2 r + 1
 // cells, r = R Vmax) plus a bit over one byte of cell distance per passable
@@ -25,6 +26,7 @@
 #include "mawpf/model/motion_model.hpp"
 #include "mawpf/search/cell_distances.hpp"
 #include "mawpf/search/guided_frontier.hpp"
+#include "mawpf/search/label_store.hpp"
 
 namespace mawpf {
 
@@ -108,8 +110,8 @@ class DistanceTable {
  private:
   void allocate(int exact_radius);
   void place_window(int goal_cell);
-  // The label of a dense state index; nullptr outside a capped table's window.
-  std::uint16_t* slot(std::uint32_t index) const;
+  // The label slot of a dense state index; LabelStore::kNone outside a capped table's window.
+  std::size_t slot(std::uint32_t index) const;
   void start(AtRestIn goal);  // seeds the search; labels must be zero
   // Clears the frontier, places the window and, when capped, computes the
   // cell distances; the radius is allocate()'s.
@@ -130,12 +132,9 @@ class DistanceTable {
   // Label per state: distance + 1, 0 = not reached yet. Zero means "not
   // reached" so that the table comes from calloc: fresh zero pages that are
   // touched only as the search reaches them, instead of a memset of the
-  // whole table before the first deadline check (27 MB per agent on a
-  // 1024 x 1024 map).
-  struct FreeDeleter {
-    void operator()(std::uint16_t* p) const { std::free(p); }
-  };
-  std::unique_ptr<std::uint16_t[], FreeDeleter> label_;
+  // whole table before the first deadline check (14 MB per agent on a
+  // 1024 x 1024 map). One byte per state (LabelStore).
+  LabelStore labels_;
   std::size_t size_ = 0;
   // Capped tables: the cells whose states have labels, a diamond around the
   // goal (Manhattan distance at most reach = R * Vmax: R steps of at most
