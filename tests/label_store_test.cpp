@@ -17,10 +17,12 @@ TEST(LabelStore, LabelsReadBackExactlyInsideAndOutsideACellsRange) {
     const std::size_t c1 = static_cast<std::size_t>(per_cell);  // first slot of cell 1
     EXPECT_FALSE(labels.reached(c1));
     EXPECT_EQ(labels.get(c1), 0);
-    labels.set(c1, 1000);     // sets the cell's base to 1000 - slack
+    labels.set(c1, 1000);  // sets the cell's base to 1000 - slack
     labels.set(c1 + 1, 1010);
     labels.set(c1 + 2, 1000 + 254);  // beyond the byte: the side map
-    labels.set(c1 + 3, 1000 - LabelStore::kDefaultSlack);  // just below the base: the map too
+    labels.set(
+        c1 + 3,
+        1000 - LabelStore::kDefaultSlack);  // just below the base (slack below the first): the map
     EXPECT_EQ(labels.get(c1), 1000);
     EXPECT_EQ(labels.get(c1 + 1), 1010);
     EXPECT_EQ(labels.get(c1 + 2), 1254);
@@ -43,7 +45,7 @@ TEST(LabelStore, LabelsReadBackExactlyInsideAndOutsideACellsRange) {
 
 // Random writes and rewrites with a small slack against a plain map.
 TEST(LabelStore, RandomRewritesMatchAPlainMap) {
-  for (int slack : {0, 5, LabelStore::kDefaultSlack}) {
+  for (int slack : {0, 5, LabelStore::kDefaultSlack, LabelStore::kGuidedSlack, 253}) {
     LabelStore labels;
     constexpr int kPerCell = 16;
     labels.allocate(64 * kPerCell, kPerCell, slack);
@@ -58,7 +60,9 @@ TEST(LabelStore, RandomRewritesMatchAPlainMap) {
     for (std::size_t at = 0; at < labels.size(); ++at) {
       const auto it = expected.find(at);
       ASSERT_EQ(labels.reached(at), it != expected.end()) << at;
-      if (it != expected.end()) ASSERT_EQ(labels.get(at), it->second) << "slot " << at << " slack " << slack;
+      if (it != expected.end()) {
+        ASSERT_EQ(labels.get(at), it->second) << "slot " << at << " slack " << slack;
+      }
     }
   }
 }

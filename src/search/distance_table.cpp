@@ -15,6 +15,7 @@ DistanceTable::DistanceTable(const MotionModel& model, const AgentState& goal, i
   const std::uint32_t g = model.index(goal);
   labels_.set(slot(g), 1);
   guided_ = radius_ == 0 && focus_cell >= 0 && guide_.start(model, focus_cell);
+  labels_.set_slack(guided_ ? LabelStore::kGuidedSlack : LabelStore::kDefaultSlack);
   if (guided_) {
     guide_.seed(g, static_cast<std::uint32_t>(model.passable_index(goal.cell)));
   } else {
@@ -136,7 +137,7 @@ void DistanceTable::expand_one() {
   model_->for_each_predecessor_index(current, [&](std::uint32_t prev, std::uint32_t) {
     const std::size_t at = slot(prev);
     if (labels_.reached(at)) return;
-    labels_.set(at, next_label);
+    labels_.set_unreached(at, next_label);
     frontier_.push_back(prev);
   });
   if (frontier_.empty()) frontier_.shrink_to_fit();
@@ -157,9 +158,8 @@ void DistanceTable::expand_guided() {
   ++expansions_;
   const std::uint16_t next_label = static_cast<std::uint16_t>(labels_.get(current) + 1);
   model_->for_each_predecessor_index(current, [&](std::uint32_t prev, std::uint32_t passable) {
-    const std::uint16_t label = labels_.get(prev, passable);  // dense: the cell slot is the passable index
-    if (label != 0 && label <= next_label) return;  // closed ones have their least label
-    labels_.set(prev, passable, next_label);
+    // Dense: the cell slot is the passable index. Closed ones have their least label.
+    if (!labels_.lower(prev, passable, next_label)) return;
     guide_.push(prev, passable, next_label - 1);
   });
 }

@@ -12,10 +12,11 @@ void LabelStore::allocate(std::size_t slots, int per_cell, int slack) {
   for (int s = 0; s < 32; ++s) {
     if ((std::size_t{1} << s) == per_cell_) shift_ = s;
   }
-  slack_ = std::clamp(slack, 0, 253);
+  set_slack(slack);
   const std::size_t cells = (slots + per_cell_ - 1) / per_cell_;
   offset_.reset(static_cast<std::uint8_t*>(std::calloc(std::max<std::size_t>(slots, 1), 1)));
-  base_.reset(static_cast<std::uint16_t*>(std::calloc(std::max<std::size_t>(cells, 1), sizeof(std::uint16_t))));
+  base_.reset(static_cast<std::uint16_t*>(
+      std::calloc(std::max<std::size_t>(cells, 1), sizeof(std::uint16_t))));
   if (!offset_ || !base_) throw std::bad_alloc();
   overflow_.clear();
 }
@@ -38,7 +39,8 @@ void LabelStore::clear_cell(std::size_t cell) {
 std::size_t LabelStore::bytes() const {
   // A map entry: key, value and about two pointers of node and bucket.
   constexpr std::size_t kEntry = sizeof(std::size_t) + sizeof(std::uint16_t) + 2 * sizeof(void*);
-  return size_ + (size_ + per_cell_ - 1) / per_cell_ * sizeof(std::uint16_t) + overflow_.size() * kEntry;
+  return size_ + (size_ + per_cell_ - 1) / per_cell_ * sizeof(std::uint16_t) +
+         overflow_.size() * kEntry;
 }
 
 }  // namespace mawpf

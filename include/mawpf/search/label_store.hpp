@@ -13,6 +13,7 @@
 // project's VM the first touch of fresh memory is much of its cost.
 //
 // Both arrays come from calloc, so untouched pages stay unmapped zero pages.
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
@@ -23,13 +24,19 @@ namespace mawpf {
 class LabelStore {
  public:
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  // Labels up to this far below a cell's first label fit its base.
-  static constexpr int kDefaultSlack = 64;
+  // Labels up to this far below a cell's first label fit its base. A
+  // breadth-first search labels each cell's nearest state first, so it needs
+  // little; a guided (A*) search may label a state first by a longer way and
+  // lower it later.
+  static constexpr int kDefaultSlack = 8;
+  static constexpr int kGuidedSlack = 192;
 
   // `slots` labels in cells of `per_cell` slots (slots % per_cell == 0), all
   // unreached. `slack` is for tests (0 sends every lower relabel to the map).
   void allocate(std::size_t slots, int per_cell, int slack = kDefaultSlack);
   std::size_t size() const { return size_; }
+  // For the cells not labelled yet (tests use 0: every lower relabel goes to the map).
+  void set_slack(int slack) { slack_ = std::clamp(slack, 0, 253); }
 
   bool reached(std::size_t at) const { return offset_[at] != 0; }
   // The label at slot `at`, whose cell is `cell` (= at / per_cell).
@@ -41,18 +48,30 @@ class LabelStore {
   }
   std::uint16_t get(std::size_t at) const { return get(at, cell_of(at)); }
   void set(std::size_t at, std::size_t cell, std::uint16_t label) {
-    std::uint16_t& stored = base_[cell];  // base + 1, 0: no label in the cell yet
-    if (stored == 0) stored = static_cast<std::uint16_t>(label > slack_ ? label - slack_ + 1 : 1);
-    const int offset = static_cast<int>(label) - (stored - 1);
     if (offset_[at] == kOverflow) overflow_.erase(at);
-    if (offset >= 1 && offset < kOverflow) {
-      offset_[at] = static_cast<std::uint8_t>(offset);
-    } else {
-      offset_[at] = kOverflow;
-      overflow_[at] = label;
-    }
+    store(at, label - (base_of(cell, label) - 1), label);
   }
   void set(std::size_t at, std::uint16_t label) { set(at, cell_of(at), label); }
+  // set() for a slot not reached yet (a breadth-first search labels each once).
+  void set_unreached(std::size_t at, std::uint16_t label) {
+    store(at, label - (base_of(cell_of(at), label) - 1), label);
+  }
+  // Sets the label when the slot is unreached or holds a larger one (a
+  // guided search relaxing a predecessor); true when it did. Compares in
+  // offsets, without rebuilding the old label.
+  bool lower(std::size_t at, std::size_t cell, std::uint16_t label) {
+    const int offset = label - (base_of(cell, label) - 1);
+    const std::uint8_t old = offset_[at];
+    if (old == kOverflow) {
+      const auto it = overflow_.find(at);
+      if (it->second <= label) return false;
+      overflow_.erase(it);
+    } else if (old != 0 && old <= offset) {
+      return false;
+    }
+    store(at, offset, label);
+    return true;
+  }
 
   void clear();                       // every slot unreached
   void clear_cell(std::size_t cell);  // the slots of one cell unreached
@@ -61,6 +80,20 @@ class LabelStore {
 
  private:
   static constexpr std::uint8_t kOverflow = 255;
+  // The cell's base + 1, set from `label` when the cell has no label yet.
+  std::uint16_t base_of(std::size_t cell, std::uint16_t label) {
+    std::uint16_t& stored = base_[cell];
+    if (stored == 0) stored = static_cast<std::uint16_t>(label > slack_ ? label - slack_ + 1 : 1);
+    return stored;
+  }
+  void store(std::size_t at, int offset, std::uint16_t label) {
+    if (offset >= 1 && offset < kOverflow) [[likely]] {
+      offset_[at] = static_cast<std::uint8_t>(offset);
+    } else {
+      offset_[at] = kOverflow;
+      overflow_[at] = label;
+    }
+  }
   std::size_t cell_of(std::size_t at) const { return shift_ >= 0 ? at >> shift_ : at / per_cell_; }
 
   template <class T>
