@@ -31,7 +31,7 @@ DistanceTable::DistanceTable(const MotionModel& model, AtRestIn goal) : model_(&
 // Exact tables label every state of the dense index. Capped ones label only
 // states within R steps, whose cells lie within R * Vmax moves of the goal
 // (Manhattan): a diamond of cells around it, a small block from the heap
-// (tens of KB at R = 8 instead of 2 bytes per state of the map, and no fresh
+// (tens of KB at R = 8 instead of a byte per state of the map, and no fresh
 // pages; half the square box around it that it replaced).
 // A window larger than a quarter of the dense table (large R on a small map)
 // is not worth it: the table is then dense, capped by the radius only.

@@ -166,7 +166,7 @@ struct LacamParams {
   // thread, and the first plan found goes to the anytime phase. It wins on
   // narrow maps (warehouse-10-20-10-2-1, 50 agents: LNS2 5/5 in 1.1 s, LaCAM
   // 14/25 in 10 s). Only where agents x states <= portfolio_max_work, as
-  // LNS2 builds tables of its own (2 bytes per state: 128 MB at 2^26).
+  // LNS2 builds tables of its own (1.125 bytes per state: 72 MB at 2^26).
   bool portfolio = true;
   std::size_t portfolio_max_work = std::size_t{1} << 26;
   // LNS2 starts this long after the run (at most a fifth of the time limit):
@@ -273,7 +273,7 @@ std::optional<LaneMode> parse_lane_mode(std::string_view name);
 
 struct TableParams {
   // Exact radius R of the goal tables (DistanceTable): 0 = exact tables
-  // (2 bytes per state of the state graph per agent); R > 0 = exact up to R
+  // (1.125 bytes per state of the state graph per agent); R > 0 = exact up to R
   // steps from the goal, an estimate beyond (the scalable heuristic of large
   // fleets); -1 = auto: R = auto_radius once agents x states exceed auto_work.
   // 2^27: about 216 agents on warehouse-20-40-10-2-2 (620,096 states), where
@@ -316,8 +316,8 @@ struct TableParams {
   // distances: with capped tables it found 8 improvements in 9,295
   // iterations at 400 agents on warehouse-20-40-10-2-2 (SoC/LB 1.41 -> 1.37).
   // So when the run's tables are capped and agents x states stay within
-  // this, the refiner builds exact tables of its own (2 bytes per state per
-  // agent: 1 GB at 865 agents there); beyond, it uses the capped ones.
+  // this, the refiner builds exact tables of its own (1.125 bytes per state per
+  // agent: 0.6 GB at 865 agents there); beyond, it uses the capped ones.
   std::size_t refine_exact_work = std::size_t{1} << 29;
 };
 
