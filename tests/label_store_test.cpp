@@ -48,7 +48,8 @@ TEST(LabelStore, RandomRewritesMatchAPlainMap) {
   for (int slack : {0, 5, LabelStore::kDefaultSlack, LabelStore::kGuidedSlack, 253}) {
     LabelStore labels;
     constexpr int kPerCell = 16;
-    labels.allocate(64 * kPerCell, kPerCell, slack);
+    labels.allocate(64 * kPerCell, kPerCell);
+    labels.set_slack(slack);
     std::map<std::size_t, std::uint16_t> expected;
     std::mt19937_64 rng(static_cast<std::uint64_t>(slack) + 7);
     for (int k = 0; k < 20'000; ++k) {

@@ -5,14 +5,14 @@
 
 namespace mawpf {
 
-void LabelStore::allocate(std::size_t slots, int per_cell, int slack) {
+void LabelStore::allocate(std::size_t slots, int per_cell) {
   size_ = slots;
   per_cell_ = static_cast<std::size_t>(std::max(per_cell, 1));
   shift_ = -1;
   for (int s = 0; s < 32; ++s) {
     if ((std::size_t{1} << s) == per_cell_) shift_ = s;
   }
-  set_slack(slack);
+  slack_ = kDefaultSlack;
   const std::size_t cells = (slots + per_cell_ - 1) / per_cell_;
   offset_.reset(static_cast<std::uint8_t*>(std::calloc(std::max<std::size_t>(slots, 1), 1)));
   base_.reset(static_cast<std::uint16_t*>(

@@ -32,8 +32,8 @@ class LabelStore {
   static constexpr int kGuidedSlack = 192;
 
   // `slots` labels in cells of `per_cell` slots (slots % per_cell == 0), all
-  // unreached. `slack` is for tests (0 sends every lower relabel to the map).
-  void allocate(std::size_t slots, int per_cell, int slack = kDefaultSlack);
+  // unreached, with the default slack.
+  void allocate(std::size_t slots, int per_cell);
   std::size_t size() const { return size_; }
   // For the cells not labelled yet (tests use 0: every lower relabel goes to the map).
   void set_slack(int slack) { slack_ = std::clamp(slack, 0, 253); }
@@ -47,11 +47,10 @@ class LabelStore {
     return overflow_.find(at)->second;
   }
   std::uint16_t get(std::size_t at) const { return get(at, cell_of(at)); }
-  void set(std::size_t at, std::size_t cell, std::uint16_t label) {
+  void set(std::size_t at, std::uint16_t label) {
     if (offset_[at] == kOverflow) overflow_.erase(at);
-    store(at, label - (base_of(cell, label) - 1), label);
+    set_unreached(at, label);
   }
-  void set(std::size_t at, std::uint16_t label) { set(at, cell_of(at), label); }
   // set() for a slot not reached yet (a breadth-first search labels each once).
   void set_unreached(std::size_t at, std::uint16_t label) {
     store(at, label - (base_of(cell_of(at), label) - 1), label);
