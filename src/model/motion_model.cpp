@@ -1,6 +1,7 @@
 #include "mawpf/model/motion_model.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <stdexcept>
 
 namespace mawpf {
@@ -10,6 +11,7 @@ MotionModel::MotionModel(const Grid& grid, ModelParams params)
       params_(params),
       states_per_cell_(4 * (params.vmax + 1) + 4 * (params.trot - 1)),
       delta_{1, -grid.width(), -1, grid.width()} {
+  if ((states_per_cell_ & (states_per_cell_ - 1)) == 0) per_cell_shift_ = std::countr_zero(static_cast<unsigned>(states_per_cell_));
   passable_index_.assign(grid.num_cells(), -1);
   for (int c = 0; c < grid.num_cells(); ++c) {
     if (!grid.passable(c)) continue;

@@ -72,7 +72,12 @@ class MotionModel {
   std::span<const Primitive> reverse_primitives_of_local(int local) const { return reverse_by_local_[local]; }
 
   // Raw access for tight loops over dense indices (distance tables).
-  int cell_of_index(std::uint32_t index) const { return passable_cells_[index / states_per_cell_]; }
+  int cell_of_index(std::uint32_t index) const { return passable_cells_[passable_of_index(index)]; }
+  // index / states_per_cell(), a shift when that is a power of two (16 at
+  // Vmax = 2, Trot = 2): the tables' inner loop divides once per expansion.
+  std::uint32_t passable_of_index(std::uint32_t index) const {
+    return per_cell_shift_ >= 0 ? index >> per_cell_shift_ : index / static_cast<std::uint32_t>(states_per_cell_);
+  }
   int passable_index(int cell) const { return passable_index_[cell]; }
   // The passable indices of the 4-connected neighbours of passable index p,
   // E N W S (kNoNeighbour where blocked): the cell searches of large maps
@@ -100,8 +105,10 @@ class MotionModel {
   // step into the state of dense index `to`.
   template <class F>
   void for_each_predecessor_index(std::uint32_t to, F&& f) const {
-    const int cell = cell_of_index(to);
-    for (const Primitive& p : reverse_primitives_of_local(static_cast<int>(to % states_per_cell_))) {
+    const std::uint32_t to_passable = passable_of_index(to);
+    const int cell = passable_cells_[to_passable];
+    const auto local = static_cast<int>(to - to_passable * static_cast<std::uint32_t>(states_per_cell_));
+    for (const Primitive& p : reverse_primitives_of_local(local)) {
       int from_cell = cell;
       if (p.move > 0) {
         if (free_run(cell, (p.direction + 2) & 3) < p.move) continue;
@@ -175,6 +182,7 @@ class MotionModel {
   const Grid* grid_;
   ModelParams params_;
   int states_per_cell_;
+  int per_cell_shift_ = -1;  // log2(states_per_cell_) when a power of two
   int num_passable_ = 0;
   int delta_[4];
   std::vector<std::int32_t> passable_index_;  // cell -> index among passable cells

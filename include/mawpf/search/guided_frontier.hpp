@@ -37,7 +37,10 @@ class GuidedFrontier {
   // Pushes state s (in the cell of passable index `passable`) at g, its label
   // distance; f = g + h is in [f(), f() + 2] (consistency).
   void push(std::uint32_t s, std::uint32_t passable, int g) {
-    buckets_[static_cast<std::uint32_t>(g + h_[passable]) % 3].push_back(s);
+    // (g + h) % 3 without a division: f - f() is 0, 1 or 2 and current_ = f() % 3.
+    std::uint32_t bucket = current_ + static_cast<std::uint32_t>(g + h_[passable] - f_);
+    if (bucket >= 3) bucket -= 3;
+    buckets_[bucket].push_back(s);
   }
   // The first entry of the least f not closed yet, or kNone when none is left.
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
