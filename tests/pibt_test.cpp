@@ -178,7 +178,7 @@ TEST(PibtHorizonReservation, AllowPermitsFollowingButNotSwapping) {
 // call fail here; the caller asserts how many may).
 int check_generator_output(FollowerMode mode, bool prune, int horizon, int agents = 60,
                            int free_pass_after = PibtParams{}.free_pass_after, bool division_sort = true,
-                           int push_limit = PibtParams{}.push_limit) {
+                           int push_limit = PibtParams{}.push_limit, bool best_first = true) {
   auto grid = shared_map("random-32-32-20");
   Instance instance = generate_instance(grid, agents, model(mode), 7);
   DistanceTables dist(instance);
@@ -188,6 +188,7 @@ int check_generator_output(FollowerMode mode, bool prune, int horizon, int agent
   params.free_pass_after = free_pass_after;
   params.division_sort = division_sort;
   params.push_limit = push_limit;
+  params.best_first = best_first;
   pibt::Generator gen(instance, dist, params, 1);
   const MotionModel& m = *instance.model;
   std::vector<float> priorities = pibt::initial_priorities(instance, dist);
@@ -220,18 +221,26 @@ int check_generator_output(FollowerMode mode, bool prune, int horizon, int agent
 
 TEST(PibtGenerator, OutputIsCollisionFreeForbid) { EXPECT_EQ(check_generator_output(FollowerMode::kForbid, true, 6), 0); }
 TEST(PibtGenerator, OutputIsCollisionFreeAllow) { EXPECT_EQ(check_generator_output(FollowerMode::kAllow, true, 6), 0); }
+// The same with the ranked full set instead of best-first candidates.
+TEST(PibtGenerator, OutputIsCollisionFreeWithTheFullSet) {
+  constexpr int kFreePass = PibtParams{}.free_pass_after;
+  constexpr int kPushLimit = PibtParams{}.push_limit;
+  EXPECT_EQ(check_generator_output(FollowerMode::kForbid, true, 6, 60, kFreePass, true, kPushLimit, false), 0);
+  EXPECT_EQ(check_generator_output(FollowerMode::kAllow, true, 6, 60, kFreePass, true, kPushLimit, false), 0);
+}
 TEST(PibtGenerator, OutputIsCollisionFreeWithoutPruning) {
   EXPECT_EQ(check_generator_output(FollowerMode::kForbid, false, 4), 0);
 }
 // Dense (250 agents on 819 free cells: many calls fail), with the pass over
 // the candidate tree after every rejected candidate, and without it.
 TEST(PibtGenerator, OutputIsCollisionFreeWithTheFreePassAfterEachRejection) {
-  EXPECT_EQ(check_generator_output(FollowerMode::kForbid, true, 6, 250, 1), 0);
+  EXPECT_EQ(check_generator_output(FollowerMode::kForbid, true, 6, 250, 1, true, PibtParams{}.push_limit, false), 0);
+  EXPECT_EQ(check_generator_output(FollowerMode::kForbid, true, 6, 250, 1), 0);  // best-first: no free pass
   EXPECT_EQ(check_generator_output(FollowerMode::kForbid, false, 4, 250, 1), 0);
   EXPECT_EQ(check_generator_output(FollowerMode::kForbid, true, 4, 250, 1, /*division_sort=*/false), 0);
 }
 TEST(PibtGenerator, OutputIsCollisionFreeWithoutTheFreePass) {
-  EXPECT_EQ(check_generator_output(FollowerMode::kForbid, true, 6, 250, 0), 0);
+  EXPECT_EQ(check_generator_output(FollowerMode::kForbid, true, 6, 250, 0, true, PibtParams{}.push_limit, false), 0);
 }
 // Dense, with the push limit of nested calls at 1 and 2: every configuration
 // it gives is legal and collision-free. A call can now fail (a nested call
@@ -244,6 +253,33 @@ TEST(PibtGenerator, OutputIsCollisionFreeWithThePushLimit) {
     EXPECT_LE(failures, 10) << "push limit " << limit;
   }
   EXPECT_LE(check_generator_output(FollowerMode::kAllow, true, 6, 60, PibtParams{}.free_pass_after, true, 1), 10);
+}
+
+// Best-first calls are used where tables are exact, and the generator goes
+// back to the full set once its PIBT calls per top-level call pass the
+// switch ratio: at once with ratio 1 (any nested call), never with a huge one.
+TEST(PibtGenerator, BestFirstSwitchesToTheFullSetOnDeepInheritance) {
+  auto grid = shared_map("random-32-32-20");
+  Instance instance = generate_instance(grid, 250, model(), 7);
+  DistanceTables dist(instance);
+  const auto run = [&](double ratio) {
+    PibtParams params;
+    params.best_first_switch_ratio = ratio;
+    params.best_first_switch_after = 0;
+    pibt::Generator gen(instance, dist, params, 1);
+    std::vector<float> priorities = pibt::initial_priorities(instance, dist);
+    std::vector<Config> out;
+    for (int step = 0; step < 10; ++step) gen.generate(instance.starts, pibt::priority_order(priorities), {}, out, Deadline());
+    return gen.stats();
+  };
+  const pibt::GeneratorStats eager = run(1.0);
+  EXPECT_GT(eager.pibt_calls, eager.top_level_calls) << "no nested call: the test checks nothing";
+  EXPECT_GE(eager.best_first_switched_at, 1);
+  EXPECT_GT(eager.best_first_calls, 0);
+  EXPECT_LT(eager.best_first_calls, eager.pibt_calls);
+  const pibt::GeneratorStats never = run(1e9);
+  EXPECT_EQ(never.best_first_switched_at, -1);
+  EXPECT_EQ(never.best_first_calls, never.pibt_calls);
 }
 
 TEST(PibtParams, PushLimitAutoIsTwoUnderLacamAndNoneElsewhere) {

@@ -109,6 +109,24 @@ void add_pibt_flags(CLI::App& app, SolveFlags& f) {
                              "any is free (0: never)")
                   ->transform(strict_int(0, 1 << 30)),
               pibt_like);
+  tunable_for(f,
+              app.add_option("--best-first", f.params.pibt.best_first,
+                             "pibt/lacam: with exact distance tables, take each call's free "
+                             "candidates group by group from a best-first search (1) or rank the "
+                             "full cached set (0)")
+                  ->transform(strict_switch()),
+              pibt_like);
+  tunable_for(f,
+              app.add_option("--best-first-switch-ratio", f.params.pibt.best_first_switch_ratio,
+                             "pibt/lacam: back to the full set once PIBT calls per top-level call "
+                             "exceed this (deep priority inheritance)")
+                  ->transform(strict_double(1.0, 1e9)),
+              pibt_like);
+  tunable_for(f,
+              app.add_option("--best-first-switch-after", f.params.pibt.best_first_switch_after,
+                             "pibt/lacam: top-level PIBT calls before that rule applies")
+                  ->transform(strict_int(0, 1 << 30)),
+              pibt_like);
   tunable_for(
       f,
       app.add_option(

@@ -83,6 +83,9 @@ class DistanceTable {
   bool is_guided() const { return guided_; }  // guided and not complete yet
   // True when some distances are estimates (exact_radius reached).
   bool is_capped() const { return capped_; }
+  // No exact radius: every distance it gives is exact, so one step changes
+  // it by at most 1 (PIBT's best-first candidates rely on that).
+  bool exact_everywhere() const { return radius_ == 0; }
   // Beyond the exact radius, `bound(s, cell distance, goal)` (at least R + 1)
   // instead of PIBT's estimate: an admissible lower bound, for A* (not
   // owned; tables of a goal state only, as the bound needs the goal heading).

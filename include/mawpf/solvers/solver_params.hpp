@@ -46,6 +46,19 @@ struct PibtParams {
   // used to try every candidate (96% of all tries, warehouse-20-40-10-2-2,
   // 2,000 agents). Successful calls take about 4 tries. 0: never.
   int free_pass_after = 8;
+  // Where the agent's distance table is exact (no exact radius), a call
+  // takes its free candidates group by group from a best-first search over
+  // its paths (pibt::BestFirstCandidates) instead of ranking the full cached
+  // set and checking it candidate by candidate (free_pass_after does not
+  // apply: the search gives free candidates only). Needs prune and
+  // division_sort. --best-first 0|1.
+  bool best_first = true;
+  // The generator goes back to the full set for good once its PIBT calls
+  // exceed this many per top-level call (deep priority inheritance), checked
+  // after each generation from best_first_switch_after top-level calls on
+  // (docs/decisions.md, "Best-first candidates").
+  double best_first_switch_ratio = 4.0;
+  long long best_first_switch_after = 2000;
   // A nested call (priority inheritance) rejects a candidate whose path
   // pushes more than this: the unplanned agents it would make move, counted
   // once per step and cell of the path they touch (Generator::pushes_too_much;

@@ -276,6 +276,9 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("pibt_calls", g.pibt_calls);
   result.stats.set("restarts", restarts_);
   result.stats.set("candidate_enumerations", generator_.candidate_enumerations());
+  result.stats.set("best_first_calls", g.best_first_calls);
+  result.stats.set("best_first_nodes", g.best_first_nodes);
+  result.stats.set("best_first_switched_at", g.best_first_switched_at);
   if (endgame_) {
     const EndgameStats& e = endgame_->stats();
     result.stats.set("endgame_attempts", e.attempts);

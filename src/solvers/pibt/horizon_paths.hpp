@@ -128,11 +128,15 @@ class HorizonPaths {
   // The stop path of `s` padded with stays to L states (written to `out`).
   void stop_path(const AgentState& s, std::span<AgentState> out) const;
 
- private:
-  // Successors of a state index that are not dead ends (precomputed CSR).
+  const MotionModel& model() const { return *model_; }
+  // Successors of a state index that are not dead ends (precomputed CSR):
+  // the steps every candidate is made of.
   std::span<const std::uint32_t> successors(std::uint32_t s) const {
     return {succ_.data() + succ_begin_[s], succ_begin_[s + 1] - succ_begin_[s]};
   }
+  const AgentState& state_at(std::uint32_t s) const { return state_of_[s]; }
+
+ private:
   bool build_successor_graph(const Deadline* deadline);  // false: stopped at the deadline
   // The class of a passable cell's window (cells within reach_), numbered in
   // order of first use; with sharing off, the passable index.

@@ -109,6 +109,7 @@ bool Generator::generate(const Config& from, std::span<const int> order,
     if (planned_[i] || stays_at_goal(i)) continue;
     subtree_budget_ = step_left < 0 ? params_.subtree_budget : std::min(params_.subtree_budget, step_left);
     const long long given = subtree_budget_;
+    ++stats_.top_level_calls;
     if (!plan(i)) {
       ok = false;
       break;
@@ -124,6 +125,7 @@ bool Generator::generate(const Config& from, std::span<const int> order,
   }
   teardown(constraints);
   paths_.trim();
+  update_best_first_switch();
   if (!ok) ++stats_.failures;
   return ok;
 }
@@ -172,12 +174,23 @@ bool Generator::plan(int i) {
   ++stats_.pibt_calls;
   if ((stats_.pibt_calls & 255) == 0 && deadline_->expired()) aborted_ = true;
   if (aborted_) return false;
+  ++depth_;
+  const bool ok = uses_best_first(i) ? plan_best_first(i) : plan_from_set(i);
+  --depth_;
+  return ok;
+}
+
+bool Generator::uses_best_first(int i) {
+  if (best_first_off_) return false;
+  return params_.best_first && params_.prune && params_.division_sort && dist_->agent(i).exact_everywhere() &&
+         model_->is_valid_state((*from_)[i]);
+}
+
+bool Generator::plan_from_set(int i) {
   const CandidateView cands = paths_.get((*from_)[i]);
   const std::size_t memo = memo_.size();
   memo_.resize(memo + cands.num_nodes());
-  ++depth_;
   const bool ok = params_.division_sort ? plan_division_sort(i, cands, memo) : plan_full_sort(i, cands, memo);
-  --depth_;
   memo_.resize(memo);
   return ok;
 }

@@ -44,6 +44,7 @@
 //    fallback = first step of the stop path).
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <span>
@@ -51,6 +52,7 @@
 
 #include "mawpf/util/zeroed_array.hpp"
 #include "mawpf/search/distance_table.hpp"
+#include "solvers/pibt/best_first_candidates.hpp"
 #include "solvers/pibt/horizon_paths.hpp"
 #include "solvers/pibt/horizon_reservation.hpp"
 #include "mawpf/solvers/pibt.hpp"
@@ -66,6 +68,10 @@ struct GeneratorStats {
   long long calls = 0;        // generate() calls
   long long failures = 0;     // generate() calls that returned false
   long long pibt_calls = 0;   // recursive PIBT(i) calls
+  long long best_first_calls = 0;      // calls that took candidates from BestFirstCandidates
+  long long best_first_nodes = 0;      // nodes their searches pushed
+  long long top_level_calls = 0;      // plan() calls of generate() itself
+  long long best_first_switched_at = -1;  // generate() call after which best-first was off (-1: never)
 };
 
 class Generator {
@@ -100,6 +106,13 @@ class Generator {
   void teardown(std::span<const Constraint> constraints);
   bool plan(int i);
   bool stays_at_goal(int i);
+  bool uses_best_first(int i);
+  void update_best_first_switch();
+  bool plan_from_set(int i);  // candidates of the cached full set
+  bool plan_best_first(int i);
+  struct BestFirstCall;
+  bool try_best_first_groups(int i, BestFirstCall& call);
+  bool try_best_first(int i, const BestFirstCandidates& search, std::uint32_t leaf);
   bool plan_full_sort(int i, const CandidateView& cands, std::size_t memo);
   bool plan_division_sort(int i, const CandidateView& cands, std::size_t memo);
   bool try_candidate(int i, const CandidateView& cands, std::uint64_t key, std::size_t memo);
@@ -159,6 +172,15 @@ class Generator {
   std::vector<std::uint64_t> keys_;  // full sort: stack of keys of the active calls
   std::vector<Ranking> rankings_;    // division sort: per agent
   std::vector<std::uint16_t> last_distance_;  // rank_candidates: per distinct last state
+  // Per depth of nested best-first calls: the search and its current group
+  // (objects stay put while deeper calls add more).
+  struct BestFirstCall {
+    BestFirstCall(const HorizonPaths& paths, int horizon) : search(paths, horizon) {}
+    BestFirstCandidates search;
+    std::vector<std::uint32_t> group;
+  };
+  std::vector<std::unique_ptr<BestFirstCall>> best_first_calls_;
+  bool best_first_off_ = false;  // switched to the full set (update_best_first_switch)
   // Per active call, the collision status of each candidate-tree node (0
   // unknown, 1 free, 2 its step collides, 3 an earlier step does): the
   // reservations are the same for every candidate of one call, since a

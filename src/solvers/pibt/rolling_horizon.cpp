@@ -67,6 +67,8 @@ Result solve(const Instance& instance, const SolveOptions& options) {
   result.stats.set("generator_calls", generator.stats().calls);
   result.stats.set("generator_failures", generator.stats().failures);
   result.stats.set("pibt_calls", generator.stats().pibt_calls);
+  result.stats.set("best_first_calls", generator.stats().best_first_calls);
+  result.stats.set("best_first_switched_at", generator.stats().best_first_switched_at);
   if (status == SolveStatus::kSolved) result.plan = std::move(plan);
   return result;
 }
