@@ -89,7 +89,8 @@ def lifelong(map: Any, scen: Optional[PathLike] = None, agents: Optional[int] = 
     is a task file or an array of rows (x, y) in hand-out order. ``steps`` is T.
     Keywords are ``mawpf lifelong``'s flags: seed, vmax, trot, follower,
     step_time (ms), horizon, prefetch, table_cache_mb, max_fallback,
-    stuck_window, no_unstick, step_calls, subtree_budget, planner, window, window_nodes, commit.
+    stuck_window, no_unstick, step_calls, subtree_budget, best_first, planner, window, window_nodes,
+    commit.
     """
     if tasks is None:
         raise ValueError("--tasks: tasks (a task file or an array of rows x, y) is required")

@@ -251,6 +251,11 @@ void add_lifelong_setup_flags(CLI::App& app, LifelongFlags& f) {
   app.add_option("--horizon", p.pibt.horizon, "horizon L of PIBT for MAWPF")
       ->capture_default_str()
       ->transform(strict_int(1, 32));
+  app.add_option("--best-first", p.pibt.best_first,
+                 "with exact goal tables, PIBT takes each call's free candidates group by group from a "
+                 "best-first search (1) or ranks the full cached set (0)")
+      ->capture_default_str()
+      ->transform(strict_switch());
   app.add_option("--prefetch", p.prefetch, "upcoming tasks whose tables a second thread builds ahead (0: off)")
       ->capture_default_str()
       ->transform(strict_int(0, 1 << 20));

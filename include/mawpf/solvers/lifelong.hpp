@@ -43,7 +43,15 @@ struct LifelongParams {
   // docs/decisions.md ("Step call budget").
   long long step_calls = 100000;
   int max_fallback = 1;         // steps in a row taken from the last plan when a step runs out of budget
-  PibtParams pibt;
+  // PIBT's parameters; best-first candidates are off here: with them the
+  // throughput fell on random-64-64-20 at 300 agents (2.60 / 1.70 tasks per
+  // step against 2.75 / 2.59, seeds 1-2, 500 steps) and stayed the same on
+  // the warehouse (docs/decisions.md, "Best-first candidates").
+  PibtParams pibt = [] {
+    PibtParams p;
+    p.best_first = false;
+    return p;
+  }();
 };
 
 // One committed step, for progress displays.
