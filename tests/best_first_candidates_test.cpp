@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 #include <tuple>
@@ -29,6 +30,23 @@ AgentState random_state(const MotionModel& m, std::mt19937_64& rng) {
     if (m.stop_path_is_free(s)) return s;
   }
 }
+
+// A goal as scenarios give them: at rest, facing a cardinal direction (Trot = 2).
+AgentState random_goal(const MotionModel& m, std::mt19937_64& rng) {
+  AgentState goal = random_state(m, rng);
+  goal.speed = 0;
+  goal.heading = static_cast<std::uint8_t>(2 * (rng() % 4));
+  return goal;
+}
+
+// What every test here searches with: random-64-64-20 at Vmax = 2, Trot = 2.
+struct SearchSetup {
+  std::shared_ptr<const Grid> grid = shared_map("random-64-64-20");
+  MotionModel m{*grid, ModelParams{}};
+  HorizonPaths paths{m, kHorizon, true};
+  HorizonReservation none{m, kHorizon};
+  BestFirstCandidates search{paths, kHorizon};
+};
 
 // The full pruned set ranked as PIBT ranks it: groups of equal (distance,
 // moves) in increasing order, without the candidates that cannot reach the goal.
@@ -88,16 +106,11 @@ Groups best_first_groups(const MotionModel& m, BestFirstCandidates& search, Dist
 // Without reservations the search gives exactly the full set's candidates,
 // group by group in ranking order (random starts and goals on a benchmark map).
 TEST(BestFirstCandidates, GivesTheFullSetGroupByGroupInRankingOrder) {
-  auto grid = shared_map("random-64-64-20");
-  MotionModel m(*grid, ModelParams{});
-  HorizonPaths paths(m, kHorizon, true);
-  HorizonReservation none(m, kHorizon);
-  BestFirstCandidates search(paths, kHorizon);
+  SearchSetup t;
+  auto& [grid, m, paths, none, search] = t;
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 60; ++trial) {
-    AgentState goal = random_state(m, rng);
-    goal.speed = 0;
-    goal.heading = static_cast<std::uint8_t>(2 * (rng() % 4));
+    const AgentState goal = random_goal(m, rng);
     DistanceTable table(m, goal);
     const AgentState start = random_state(m, rng);
     const Groups expected = full_set_groups(m, paths, table, start, nullptr);
@@ -110,16 +123,12 @@ TEST(BestFirstCandidates, GivesTheFullSetGroupByGroupInRankingOrder) {
 // path is free is given with that path's moves (the fewest of any path of
 // the pair); pairs whose full-set path collides may come with a free detour.
 TEST(BestFirstCandidates, GivesOnlyFreeCandidatesAndEveryFreePairOfTheFullSet) {
-  auto grid = shared_map("random-64-64-20");
-  MotionModel m(*grid, ModelParams{});
-  HorizonPaths paths(m, kHorizon, true);
-  BestFirstCandidates search(paths, kHorizon);
+  SearchSetup t;
+  auto& [grid, m, paths, none, search] = t;
   std::mt19937_64 rng(11);
   int blocked_pairs = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    AgentState goal = random_state(m, rng);
-    goal.speed = 0;
-    goal.heading = static_cast<std::uint8_t>(2 * (rng() % 4));
+    const AgentState goal = random_goal(m, rng);
     DistanceTable table(m, goal);
     const AgentState start = random_state(m, rng);
     // Other agents near the start reserve their stop paths.
@@ -163,15 +172,10 @@ TEST(BestFirstCandidates, GivesOnlyFreeCandidatesAndEveryFreePairOfTheFullSet) {
 
 // A constraint on the first state: every candidate starts with it.
 TEST(BestFirstCandidates, FixedFirstStateRestrictsEveryCandidate) {
-  auto grid = shared_map("random-64-64-20");
-  MotionModel m(*grid, ModelParams{});
-  HorizonPaths paths(m, kHorizon, true);
-  HorizonReservation none(m, kHorizon);
-  BestFirstCandidates search(paths, kHorizon);
+  SearchSetup t;
+  auto& [grid, m, paths, none, search] = t;
   std::mt19937_64 rng(3);
-  AgentState goal = random_state(m, rng);
-  goal.speed = 0;
-  goal.heading = 2;
+  const AgentState goal = random_goal(m, rng);
   DistanceTable table(m, goal);
   const AgentState start = random_state(m, rng);
   const auto succ = paths.successors(m.index(start));

@@ -89,16 +89,19 @@ void BestFirstCandidates::relax(const AgentState& from, std::uint32_t state, std
   if (best != kNone) {
     const Node& old = nodes_[best];
     // Equal labels keep the first one, as the full set's dynamic program does.
-    if (old.settled || old.moves < moves || (old.moves == moves && old.arrival <= arrival)) return;
+    if (old.status == kSettled || old.moves < moves || (old.moves == moves && old.arrival <= arrival))
+      return;
   }
   if (reservation_->step_collides(depth - 1, from, paths_->state_at(state))) return;
   const std::uint16_t d = table_->get_index(state);
   if (d == DistanceTable::kUnreachable) return;  // no last state below reaches the goal
+  // Its heap entry stays and is skipped when popped.
+  if (best != kNone) nodes_[best].status = kSuperseded;
   const auto id = static_cast<std::uint32_t>(nodes_.size());
   best = id;  // `best` points into the slot table, which nodes_ does not move
   nodes_.push_back(Node{state, parent, parent == kNone ? id : root,
                         static_cast<std::uint8_t>(depth), static_cast<std::uint8_t>(moves),
-                        static_cast<std::uint8_t>(arrival), 0});
+                        static_cast<std::uint8_t>(arrival), kOpen});
   const int p = static_cast<int>(d) - (horizon_ - depth);
   heap_.emplace_back(heap_key(p, moves, arrival, sequence_++), id);
   std::push_heap(heap_.begin(), heap_.end(), kHeapOrder);
@@ -125,9 +128,8 @@ bool BestFirstCandidates::next_group(std::vector<std::uint32_t>& group) {
     std::pop_heap(heap_.begin(), heap_.end(), kHeapOrder);
     heap_.pop_back();
     Node& node = nodes_[id];
-    if (node.settled || best_of(node_key(node.root, node.depth, node.state)) != id)
-      continue;  // superseded
-    node.settled = 1;
+    if (node.status != kOpen) continue;  // superseded
+    node.status = kSettled;
     if (node.depth == horizon_) {
       if (group.empty()) current = group_of(key);
       group.push_back(id);

@@ -58,8 +58,9 @@ class BestFirstCandidates {
     std::uint8_t depth;    // 1 = the first step, L = a leaf
     std::uint8_t moves;
     std::uint8_t arrival;  // depth of the last state change (0: none)
-    std::uint8_t settled;
+    std::uint8_t status;   // kOpen, kSettled (popped) or kSuperseded (a better label came)
   };
+  static constexpr std::uint8_t kOpen = 0, kSettled = 1, kSuperseded = 2;
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   // Pushes a label of (root, depth, state), reached from `from` (the parent's
   // state), unless a settled or no worse one exists or the step collides.
