@@ -59,22 +59,36 @@ void CellDistances::search(const MotionModel& model, std::uint32_t goal, std::ui
 }
 
 // Dial's algorithm: every move costs 1 to costs.max_move(), so a ring of
-// max_move() + 1 buckets holds every distance still open. A cell may enter
-// again when a cheaper way turns up; the stale entry is skipped. The buckets
+// more than max_move() buckets holds every distance still open (a power of
+// two: a mask instead of a division per push). A cell may enter again when a
+// cheaper way turns up; the stale entry is skipped. The cost of a move comes
+// from a table over the cell's lane bits and the direction, filled once per
+// search (1,024 entries) instead of two bit tests per relaxation. The buckets
 // keep their capacity in thread-local scratch (no fresh pages per table).
 void CellDistances::search_with_lanes(const MotionModel& model, std::uint32_t goal, const LaneGuidance& lanes,
                                       const LaneCosts& costs, std::uint16_t* const dist) {
-  const auto ring_size = static_cast<std::uint32_t>(costs.max_move() + 1);
+  std::uint32_t ring_size = 1;
+  while (ring_size <= static_cast<std::uint32_t>(costs.max_move())) ring_size *= 2;
+  const std::uint32_t mask = ring_size - 1;
   thread_local std::vector<std::vector<std::uint32_t>> ring;
   ring.resize(ring_size);
   for (auto& bucket : ring) bucket.clear();
+  // cost_of[moves << 2 | dir]: 1 + the extra cost of the move q -> p, which
+  // leaves q in direction dir; LaneGuidance::extra() gives the same.
+  std::uint8_t cost_of[256 * 4];
+  for (int bits = 0; bits < 256; ++bits) {
+    for (int dir = 0; dir < 4; ++dir) {
+      const int extra = ((bits >> dir) & 1 ? costs.against : 0) + ((bits >> (4 + dir)) & 1 ? costs.change : 0);
+      cost_of[bits << 2 | dir] = static_cast<std::uint8_t>(1 + extra);
+    }
+  }
   const std::uint32_t* const neighbours = model.passable_neighbours(0);
   dist[goal] = 0;
   ring[0].push_back(goal);
   std::size_t open = 1;
   const auto dearest = static_cast<std::uint32_t>(costs.max_move());
   for (std::uint32_t d = 0; open > 0 && d + dearest < kUnreachable; ++d) {
-    std::vector<std::uint32_t>& bucket = ring[d % ring_size];
+    std::vector<std::uint32_t>& bucket = ring[d & mask];
     // Every cost lies in [1, max_move()], below the ring's size, so no
     // relaxation appends to the bucket being read.
     for (const std::uint32_t p : bucket) {
@@ -84,10 +98,10 @@ void CellDistances::search_with_lanes(const MotionModel& model, std::uint32_t go
         const std::uint32_t q = around[dir];
         if (q == MotionModel::kNoNeighbour) continue;
         // The backward search relaxes the move q -> p, opposite to dir.
-        const std::uint32_t next = d + 1u + static_cast<std::uint32_t>(lanes.extra(q, (dir + 2) & 3, costs));
+        const std::uint32_t next = d + cost_of[static_cast<std::uint32_t>(lanes.moves(q)) << 2 | ((dir + 2) & 3)];
         if (next >= dist[q]) continue;
         dist[q] = static_cast<std::uint16_t>(next);
-        ring[next % ring_size].push_back(q);
+        ring[next & mask].push_back(q);
         ++open;
       }
     }

@@ -48,6 +48,9 @@ class LaneGuidance {
     return ((moves_[p] >> d) & 1 ? costs.against : 0) +
            ((moves_[p] >> (4 + d)) & 1 ? costs.change : 0);
   }
+  // against(p) | changes(p) << 4: what extra() reads, for callers that
+  // turn it into a cost with a table of their own (CellDistances).
+  std::uint8_t moves(std::size_t p) const { return moves_[p]; }
   // Cells that have a lane (0: the map has no two-lane aisle).
   std::size_t lane_cells() const { return lane_cells_; }
 
