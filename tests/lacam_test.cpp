@@ -141,6 +141,38 @@ TEST(Lacam, CommitStepsAutoIsOneOnWidthOneAisles) {
   EXPECT_EQ(*r.stats.find("commit_steps"), "1");
 }
 
+// A large fleet's first expansions commit L - Vmax configurations while more
+// than far_commit_share of the node's agents are away from their goals, the
+// auto K after that; smaller fleets and width-one aisles keep the auto K.
+TEST(Lacam, FarCommitStepsWhileMostAgentsAreAway) {
+  LacamParams p;
+  EXPECT_EQ(resolved_far_commit_steps(p, 4999, 0.0, 6, 2, 2), 0);
+  EXPECT_EQ(resolved_far_commit_steps(p, 5000, 0.0, 6, 2, 2), 4);
+  EXPECT_EQ(resolved_far_commit_steps(p, 5000, 0.43, 6, 2, 1), 0);
+  EXPECT_EQ(resolved_far_commit_steps(p, 5000, 0.0, 3, 2, 1), 1);  // never below the near K
+  p.far_commit_steps = 3;
+  EXPECT_EQ(resolved_far_commit_steps(p, 10, 0.43, 6, 2, 1), 3);
+  p.far_commit_steps = 0;
+  EXPECT_EQ(resolved_far_commit_steps(p, 5000, 0.0, 6, 2, 2), 0);
+
+  Instance instance = generate_instance(shared_map("warehouse-10-20-10-2-2"), 150, model(), 5);
+  SolveOptions o = options(5, 60000);
+  o.params.lacam.far_commit_min_agents = 100;
+  const Result far = lacam::solve(instance, o);
+  expect_valid(instance, far);
+  ASSERT_NE(far.stats.find("far_commits"), nullptr);
+  EXPECT_EQ(*far.stats.find("far_commit_steps"), "4");
+  const long long far_commits = std::stoll(*far.stats.find("far_commits"));
+  EXPECT_GT(far_commits, 0);
+  // Never all first expansions: the last half of the agents reach their goals under the near K.
+  EXPECT_LT(far_commits, std::stoll(*far.stats.find("hl_nodes")) - 1);
+  o.params.lacam.far_commit_min_agents = 5000;
+  const Result near = lacam::solve(instance, o);
+  expect_valid(instance, near);
+  EXPECT_EQ(*near.stats.find("far_commit_steps"), "0");
+  EXPECT_EQ(*near.stats.find("far_commits"), "0");
+}
+
 TEST(Lacam, SameSeedSamePlan) {
   Instance instance = generate_instance(shared_map("random-32-32-20"), 60, model(), 8);
   const Result a = lacam::solve(instance, options(4));

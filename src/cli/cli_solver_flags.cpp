@@ -153,6 +153,23 @@ void add_lacam_flags(CLI::App& app, SolveFlags& f) {
                      "width-one aisles or for L <= Vmax + 2, else 2)")
           ->transform(strict_int(-1, 32)),
       {"lacam"});
+  tunable_for(f,
+              app.add_option("--far-commit-steps", f.params.lacam.far_commit_steps,
+                             "lacam: ... while more than --far-commit-share of the node's agents are away "
+                             "from their goals (0: never; -1: L - Vmax from --far-commit-min-agents agents on, "
+                             "except on width-one aisles)")
+                  ->transform(strict_int(-1, 32)),
+              {"lacam"});
+  tunable_for(f,
+              app.add_option("--far-commit-share", f.params.lacam.far_commit_share,
+                             "lacam: share of the agents away from their goals above which --far-commit-steps applies")
+                  ->transform(strict_double(0.0, 1.0)),
+              {"lacam"});
+  tunable_for(f,
+              app.add_option("--far-commit-min-agents", f.params.lacam.far_commit_min_agents,
+                             "lacam: agents at least for --far-commit-steps -1 (auto) to apply")
+                  ->transform(strict_int(1, 1 << 24)),
+              {"lacam"});
   bind_to(f,
           app.add_flag("--macro", f.params.lacam.macro,
                        "lacam: commit all L configurations per expansion"),

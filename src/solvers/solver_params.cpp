@@ -33,6 +33,13 @@ int resolved_commit_steps(int commit_steps, double corridor_share, int horizon, 
   return std::clamp(horizon - vmax - 1, 1, 2);
 }
 
+int resolved_far_commit_steps(const LacamParams& params, int agents, double corridor_share, int horizon,
+                              int vmax, int near_commit_steps) {
+  if (params.far_commit_steps >= 0) return params.far_commit_steps;
+  if (agents < params.far_commit_min_agents || corridor_share > LacamParams::kCorridorShare) return 0;
+  return std::max(horizon - vmax, near_commit_steps);
+}
+
 PibtParams push_limit_for(PibtParams params, bool lacam) {
   if (params.push_limit < 0) params.push_limit = lacam ? 2 : 0;
   return params;

@@ -94,6 +94,14 @@ PibtParams push_limit_for(PibtParams params, bool lacam);
 // more than Vmax + 1 of the L (so that the rest of the plan covers braking;
 // L = 6 with K = 4 and L = 3 with K = 2 failed most generations), else 1.
 int resolved_commit_steps(int commit_steps, double corridor_share, int horizon, int vmax);
+struct LacamParams;
+// LacamParams::far_commit_steps with auto (-1) resolved for `agents` agents
+// on that map: L - Vmax (the most that still leaves the rest of the plan to
+// cover braking) from far_commit_min_agents agents on, never below
+// `near_commit_steps` (resolved_commit_steps); 0 (off) for smaller fleets
+// and on maps of width-one aisles.
+int resolved_far_commit_steps(const LacamParams& params, int agents, double corridor_share, int horizon,
+                              int vmax, int near_commit_steps);
 
 struct LacamParams {
   bool macro = false;  // commit all L configurations per expansion instead of one
@@ -108,6 +116,17 @@ struct LacamParams {
   // horizons, else 2 (resolved_commit_steps).
   int commit_steps = -1;
   static constexpr double kCorridorShare = 0.25;
+  // A large fleet's bulk transport: while more than far_commit_share of the
+  // agents of the node being expanded are away from their goal states, its
+  // first expansion commits far_commit_steps configurations instead. At
+  // 6,000 agents on warehouse-20-40-10-2-2 that got 1.6-2.3 times as many
+  // agents home within 60 s; at 2,000 and 4,000 agents it lost as many runs
+  // as it won (the end of a run jams more often), hence the fleet size
+  // (docs/decisions.md, "Far commit steps"). -1 (auto):
+  // resolved_far_commit_steps; 0: off.
+  int far_commit_steps = -1;
+  double far_commit_share = 0.5;
+  int far_commit_min_agents = 5000;
   // Parallel searches (src/solvers/lacam/parallel_searches.hpp): up to this
   // many LaCAM searches with seeds of their own, one per thread (--threads),
   // over the same tables; the one that solves after the fewest PIBT calls

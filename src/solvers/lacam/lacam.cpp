@@ -25,6 +25,9 @@ Search::Search(const Instance& instance, const SolveOptions& options, SolverSetu
       macro_(options.params.lacam.macro),
       commit_steps_(resolved_commit_steps(options.params.lacam.commit_steps, instance.grid->corridor_share(),
                                           options.params.pibt.horizon, instance.model->vmax())),
+      far_commit_steps_(resolved_far_commit_steps(options.params.lacam, n_, instance.grid->corridor_share(),
+                                                  options.params.pibt.horizon, instance.model->vmax(),
+                                                  commit_steps_)),
       own_setup_(shared ? nullptr : std::make_unique<SolverSetup>(instance, options)),
       setup_(shared ? *shared : *own_setup_),
       dist_(setup_.tables()),
@@ -235,10 +238,18 @@ bool Search::successor(int depth, std::vector<Config>& edge) {
   }
   if (!generator_.generate(top_config_, top_order_, constraints_, edge, options_->deadline)) return false;
   if (!macro_) {
-    const auto commit = static_cast<std::size_t>(depth == 0 ? commit_steps_ : 1);
+    const auto commit = static_cast<std::size_t>(depth == 0 ? root_commit_steps() : 1);
     edge.resize(std::min(edge.size(), commit));
   }
   return true;
+}
+
+int Search::root_commit_steps() {
+  if (far_commit_steps_ <= 0) return commit_steps_;
+  const double away_share = static_cast<double>(agents_away(top_)) / std::max(n_, 1);
+  if (away_share <= options_->params.lacam.far_commit_share) return commit_steps_;
+  ++far_commits_;
+  return far_commit_steps_;
 }
 
 std::vector<Config> Search::backtrack(std::int32_t id) const {
@@ -269,6 +280,8 @@ Result Search::finish(SolveStatus status, std::vector<Config> plan) const {
   result.stats.set("macro", static_cast<long long>(macro_ ? 1 : 0));
   const int committed = macro_ ? generator_.horizon() : std::min(commit_steps_, generator_.horizon());
   result.stats.set("commit_steps", static_cast<long long>(committed));
+  result.stats.set("far_commit_steps", static_cast<long long>(macro_ ? 0 : far_commit_steps_));
+  result.stats.set("far_commits", far_commits_);
   result.stats.set("hl_nodes", static_cast<long long>(nodes_.size()));
   result.stats.set("ll_nodes", low_nodes_);
   result.stats.set("generator_calls", g.calls + checks_);

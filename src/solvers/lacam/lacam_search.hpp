@@ -101,6 +101,7 @@ class Search {
   int collect_constraints(std::int32_t id, std::size_t low);
   void expand_low(std::int32_t id, std::size_t low, int depth);
   bool successor(int depth, std::vector<Config>& edge);
+  int root_commit_steps();  // configurations a first expansion of top_ commits
   std::vector<Config> backtrack(std::int32_t id) const;
   Result finish(SolveStatus status, std::vector<Config> plan) const;
 
@@ -110,6 +111,8 @@ class Search {
   int n_;
   bool macro_;
   int commit_steps_;  // LacamParams::commit_steps resolved for the map
+  int far_commit_steps_;  // LacamParams::far_commit_steps resolved (0: off)
+  long long far_commits_ = 0;  // first expansions that committed far_commit_steps_
   std::unique_ptr<SolverSetup> own_setup_;  // null with a shared setup
   SolverSetup& setup_;
   DistanceTables& dist_;
