@@ -8,6 +8,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "mawpf/search/cell_distances.hpp"
 #include "mawpf/search/lane_guidance.hpp"
@@ -122,6 +123,35 @@ void BM_CellDistancesLanes(benchmark::State& state, const std::string& map) {
   state.counters["lane_cells"] = static_cast<double>(lanes.lane_cells());
 }
 
+// One capped table as a large fleet's warm-up builds it (R = 16, keep-right
+// lanes at the default costs, c*_i + 8): both cell searches, the states
+// within R, the cap. The tables are kept until the end of the run, as a
+// solve keeps them, so their pages are fresh ones (up to 2,000 at a time).
+void BM_CappedTable(benchmark::State& state, const std::string& map) {
+  const Fixture& f = fixture(map);
+  const mawpf::LaneGuidance lanes(*f.instance.model);
+  const mawpf::TableParams params;
+  std::vector<std::unique_ptr<mawpf::DistanceTable>> kept;
+  std::size_t i = 0, bytes = 0;
+  for (auto _ : state) {
+    const std::size_t agent = i++ % 64;
+    auto table = std::make_unique<mawpf::DistanceTable>(*f.instance.model, f.instance.goals[agent], params.auto_radius);
+    table->set_lanes(&lanes, mawpf::LaneCosts{params.lane_penalty, params.lane_change_penalty});
+    const int start = table->get(f.instance.starts[agent]);
+    table->label_within(start + params.warm_up_margin, mawpf::Deadline(60'000));
+    bytes = table->bytes();
+    kept.push_back(std::move(table));
+    if (kept.size() == 2000) {
+      state.PauseTiming();
+      kept.clear();
+      state.ResumeTiming();
+    }
+  }
+  state.counters["bytes_per_table"] = static_cast<double>(bytes);
+}
+
+BENCHMARK_CAPTURE(BM_CappedTable, warehouse_20_40_10_2_2, std::string("warehouse-20-40-10-2-2"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CellDistances, warehouse_20_40_10_2_2, std::string("warehouse-20-40-10-2-2"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CellDistancesLanes, warehouse_20_40_10_2_2, std::string("warehouse-20-40-10-2-2"))
