@@ -96,6 +96,43 @@ TEST(PibtHorizonPaths, CandidatesAreLegalAndPrunedByEnds) {
   }
 }
 
+// The nodes are numbered depth-first: each node's subtree is the range of ids
+// from it to subtree_end, parents come first, and the first states' trees
+// follow each other. any_free_candidate skips a blocked step's range on this.
+TEST(PibtHorizonPaths, NodesAreInDepthFirstPreorder) {
+  auto grid = shared_map("warehouse-20-40-10-2-2");
+  MotionModel m(*grid, model());
+  const AgentState start = at(*grid, 1, 1, 0, 0);
+  for (const bool prune : {true, false}) {
+    SCOPED_TRACE(prune ? "pruned" : "all");
+    HorizonPaths paths(m, prune ? 6 : 4, prune);
+    const CandidateView v = paths.get(start);
+    const auto nodes = static_cast<std::uint32_t>(v.num_nodes());
+    ASSERT_GT(nodes, 10u);
+    const auto descends_from = [&](std::uint32_t node, std::uint32_t ancestor) {
+      for (; node != CandidateSet::kRoot; node = v.parent(node)) {
+        if (node == ancestor) return true;
+      }
+      return false;
+    };
+    std::uint32_t roots_end = 0;
+    for (std::uint32_t n = 0; n < nodes; ++n) {
+      const std::uint32_t parent = v.parent(n);
+      if (parent == CandidateSet::kRoot) {
+        EXPECT_EQ(n, roots_end);  // a root's tree starts where the one before ended
+        roots_end = v.subtree_end(n);
+      } else {
+        EXPECT_LT(parent, n);
+      }
+      ASSERT_GT(v.subtree_end(n), n);
+      ASSERT_LE(v.subtree_end(n), nodes);
+      for (std::uint32_t d = n; d < v.subtree_end(n); ++d) EXPECT_TRUE(descends_from(d, n));
+      if (v.subtree_end(n) < nodes) EXPECT_FALSE(descends_from(v.subtree_end(n), n));
+    }
+    EXPECT_EQ(roots_end, nodes);
+  }
+}
+
 // Starts whose windows look the same share one enumeration, placed at each
 // start: the same candidates shifted by the cell offset, all of them legal.
 TEST(PibtHorizonPaths, StartsWithTheSameWindowShareOneSet) {

@@ -6,7 +6,7 @@
 namespace mawpf {
 
 std::size_t CandidateSet::bytes() const {
-  return sizeof(CandidateSet) + nodes.capacity() * sizeof(Node) +
+  return sizeof(CandidateSet) + nodes.capacity() * sizeof(Node) + subtree_end.capacity() * sizeof(std::uint32_t) +
          leaf.capacity() * sizeof(std::uint32_t) + moves.capacity() +
          first_of.capacity() + firsts.capacity() * sizeof(AgentState) +
          last_of.capacity() * sizeof(std::uint32_t) + lasts.capacity() * sizeof(AgentState);
@@ -155,6 +155,7 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
       }
     }
   }
+  to_preorder(scratch);
   index_distinct_lasts(scratch);
   // Cells relative to the start, so that starts with the same window share the set.
   for (auto& node : scratch.nodes) node.state.cell -= start.cell;
@@ -164,6 +165,7 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   auto set = std::make_unique<CandidateSet>();
   set->horizon = horizon_;
   set->nodes.assign(scratch.nodes.begin(), scratch.nodes.end());
+  set->subtree_end.assign(scratch.subtree_end.begin(), scratch.subtree_end.end());
   set->leaf.assign(scratch.leaf.begin(), scratch.leaf.end());
   set->moves.assign(scratch.moves.begin(), scratch.moves.end());
   set->first_of.assign(scratch.first_of.begin(), scratch.first_of.end());
@@ -171,6 +173,52 @@ std::unique_ptr<CandidateSet> HorizonPaths::enumerate(const AgentState& start) {
   set->last_of.assign(scratch.last_of.begin(), scratch.last_of.end());
   set->lasts.assign(scratch.lasts.begin(), scratch.lasts.end());
   return set;
+}
+
+// The dynamic program adds nodes layer by layer. Renumbered depth-first (the
+// first states' trees in their order, children in the order they were
+// added), every subtree is one range of ids, so any_free_candidate skips the
+// nodes below a blocked step instead of visiting them: at 10,000 agents on
+// warehouse-20-40-10-2-2 those were 85% of the nodes its scans visited.
+// Candidate indices (leaf order) do not change, so neither does any ranking.
+void HorizonPaths::to_preorder(CandidateSet& set) {
+  const auto n = static_cast<std::uint32_t>(set.nodes.size());
+  child_begin_.assign(std::size_t{n} + 1, 0);
+  for (const auto& node : set.nodes) {
+    if (node.parent != CandidateSet::kRoot) ++child_begin_[node.parent + 1];
+  }
+  for (std::uint32_t k = 0; k < n; ++k) child_begin_[k + 1] += child_begin_[k];
+  children_.resize(n);
+  renumber_.assign(child_begin_.begin(), child_begin_.end() - 1);  // fill cursor per parent
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t parent = set.nodes[k].parent;
+    if (parent != CandidateSet::kRoot) children_[renumber_[parent]++] = k;
+  }
+  preorder_nodes_.resize(n);
+  set.subtree_end.resize(n);
+  std::uint32_t next = 0;
+  for (std::uint32_t root = 0; root < n; ++root) {
+    if (set.nodes[root].parent != CandidateSet::kRoot) continue;
+    // Stack entries: old id << 1 | 1 once its children are pushed (then it closes).
+    dfs_stack_.assign(1, root << 1);
+    while (!dfs_stack_.empty()) {
+      const std::uint32_t top = dfs_stack_.back();
+      const std::uint32_t old = top >> 1;
+      if (top & 1) {
+        set.subtree_end[renumber_[old]] = next;
+        dfs_stack_.pop_back();
+        continue;
+      }
+      dfs_stack_.back() |= 1;
+      renumber_[old] = next;
+      const std::uint32_t parent = set.nodes[old].parent;
+      preorder_nodes_[next++] = CandidateSet::Node{
+          set.nodes[old].state, parent == CandidateSet::kRoot ? CandidateSet::kRoot : renumber_[parent]};
+      for (std::uint32_t c = child_begin_[old + 1]; c-- > child_begin_[old];) dfs_stack_.push_back(children_[c] << 1);
+    }
+  }
+  set.nodes.swap(preorder_nodes_);
+  for (auto& leaf : set.leaf) leaf = renumber_[leaf];
 }
 
 // Before the cells become relative: the stamps are per absolute state index.

@@ -51,7 +51,11 @@ struct CandidateSet {
     std::uint32_t parent;
   };
   int horizon = 0;
+  // In depth-first preorder, each first state's tree after the one before:
+  // a node's descendants are the nodes after it up to subtree_end (one past
+  // the last), so a walk over the nodes skips a blocked step's subtree at once.
   std::vector<Node> nodes;
+  std::vector<std::uint32_t> subtree_end;
   std::vector<std::uint32_t> leaf;        // node of the last state
   std::vector<std::uint8_t> moves;        // number of state-changing steps
   std::vector<std::uint8_t> first_of;     // index into `firsts`
@@ -77,6 +81,8 @@ class CandidateView {
   // The node before `node` on its paths (CandidateSet::kRoot: a first step);
   // always a smaller id, so ids in increasing order visit parents first.
   std::uint32_t parent(std::uint32_t node) const { return set_->nodes[node].parent; }
+  // One past the last node of `node`'s subtree (its descendants come right after it).
+  std::uint32_t subtree_end(std::uint32_t node) const { return set_->subtree_end[node]; }
   std::uint32_t leaf(std::size_t k) const { return set_->leaf[k]; }
   AgentState first(std::size_t k) const { return placed(set_->first(k)); }
   int moves(std::size_t k) const { return set_->moves[k]; }
@@ -147,6 +153,7 @@ class HorizonPaths {
   std::uint32_t add_node(CandidateSet& set, std::uint32_t state, std::uint32_t parent);
   void add_leaf(CandidateSet& set, std::uint32_t node, int moves);
   void index_distinct_lasts(CandidateSet& set);
+  void to_preorder(CandidateSet& set);  // renumbers the nodes depth-first, sets subtree_end
   void next_stamp();  // a fresh stamp for slot_/stamp_
   // Windows wider than this are not compared (long horizons, high speeds):
   // every cell is then its own class.
@@ -181,6 +188,8 @@ class HorizonPaths {
   };
   std::vector<Label> labels_;
   CandidateSet scratch_;
+  std::vector<std::uint32_t> child_begin_, children_, renumber_, dfs_stack_;  // to_preorder scratch
+  std::vector<CandidateSet::Node> preorder_nodes_;
   std::vector<std::uint32_t> slot_;   // state index -> label in the layer being built
   std::vector<std::uint32_t> stamp_;  // state index -> layer stamp of slot_
   std::uint32_t layer_stamp_ = 0;

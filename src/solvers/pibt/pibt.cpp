@@ -223,37 +223,44 @@ bool Generator::path_is_free(int i, const CandidateView& cands, std::size_t k, s
   return true;
 }
 
-// Marks the nodes of the candidate tree (parents first, a blocked parent's
-// children without a check) until a free last node shows that some candidate
-// the call could take is free. The nodes of one first state are contiguous
-// and start with their root: with a constraint only its first state's are
-// visited.
+// Marks the nodes of the candidate tree (parents first, depth-first) until a
+// free last node shows that some candidate the call could take is free. A
+// blocked step's subtree is marked blocked in one go and skipped
+// (CandidateSet::subtree_end). With a constraint only its first state's tree
+// is visited.
 bool Generator::any_free_candidate(int i, const CandidateView& cands, std::size_t memo) {
-  const std::size_t nodes = cands.num_nodes();
+  const auto nodes = static_cast<std::uint32_t>(cands.num_nodes());
   node_depth_.resize(nodes);
-  bool skip = false;  // the current first state is not the constraint's
-  for (std::uint32_t n = 0; n < nodes; ++n) {
+  for (std::uint32_t n = 0; n < nodes;) {
     const std::uint32_t parent = cands.parent(n);
     const bool root = parent == CandidateSet::kRoot;
-    if (root) skip = has_fixed_[i] && cands.state(n) != fixed_[i];
-    if (skip) continue;
+    if (root && has_fixed_[i] && cands.state(n) != fixed_[i]) {
+      n = cands.subtree_end(n);
+      continue;
+    }
+    // Reached only through free parents: the parent's verdict is 1.
     const int depth = root ? 0 : node_depth_[parent] + 1;
     node_depth_[n] = depth;
     std::uint8_t& verdict = memo_[memo + n];
     if (verdict == 0) {
-      if (!root && memo_[memo + parent] != 1) {
-        verdict = 3;
-        continue;
-      }
       const AgentState prev = root ? (*from_)[i] : cands.state(parent);
       verdict = reservation_.step_collides(depth, prev, cands.state(n)) ? 2 : 1;
     }
-    if (verdict == 1 && depth == horizon_ - 1) {
+    if (verdict != 1) {
+      // Below a blocked step nothing is checked yet (0) or all is blocked (3).
+      const std::uint32_t end = cands.subtree_end(n);
+      std::fill(memo_.begin() + static_cast<std::ptrdiff_t>(memo + n + 1),
+                memo_.begin() + static_cast<std::ptrdiff_t>(memo + end), std::uint8_t{3});
+      n = end;
+      continue;
+    }
+    if (depth == horizon_ - 1) {
       if (!limits_pushes()) return true;
       // chosen(i) as scratch: i is not planned while its call runs.
       cands.path_to(n, chosen(i));
       if (resting_pushes(i, chosen(i)) <= params_.push_limit) return true;
     }
+    ++n;
   }
   return false;
 }
