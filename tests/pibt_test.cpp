@@ -126,8 +126,12 @@ TEST(PibtHorizonPaths, NodesAreInDepthFirstPreorder) {
       }
       ASSERT_GT(v.subtree_end(n), n);
       ASSERT_LE(v.subtree_end(n), nodes);
-      for (std::uint32_t d = n; d < v.subtree_end(n); ++d) EXPECT_TRUE(descends_from(d, n));
-      if (v.subtree_end(n) < nodes) EXPECT_FALSE(descends_from(v.subtree_end(n), n));
+      for (std::uint32_t d = n; d < v.subtree_end(n); ++d) {
+        EXPECT_TRUE(descends_from(d, n));
+      }
+      if (v.subtree_end(n) < nodes) {
+        EXPECT_FALSE(descends_from(v.subtree_end(n), n));
+      }
     }
     EXPECT_EQ(roots_end, nodes);
   }

@@ -74,12 +74,11 @@ void CellDistances::search_with_lanes(const MotionModel& model, std::uint32_t go
   ring.resize(ring_size);
   for (auto& bucket : ring) bucket.clear();
   // cost_of[moves << 2 | dir]: 1 + the extra cost of the move q -> p, which
-  // leaves q in direction dir; LaneGuidance::extra() gives the same.
+  // leaves q in direction dir (LaneGuidance::extra_of).
   std::uint8_t cost_of[256 * 4];
-  for (int bits = 0; bits < 256; ++bits) {
+  for (unsigned bits = 0; bits < 256; ++bits) {
     for (int dir = 0; dir < 4; ++dir) {
-      const int extra = ((bits >> dir) & 1 ? costs.against : 0) + ((bits >> (4 + dir)) & 1 ? costs.change : 0);
-      cost_of[bits << 2 | dir] = static_cast<std::uint8_t>(1 + extra);
+      cost_of[bits << 2 | dir] = static_cast<std::uint8_t>(1 + LaneGuidance::extra_of(bits, dir, costs));
     }
   }
   const std::uint32_t* const neighbours = model.passable_neighbours(0);

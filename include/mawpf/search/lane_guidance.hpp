@@ -44,13 +44,14 @@ class LaneGuidance {
   // Bit d set when a move in direction d out of that cell changes lanes.
   std::uint8_t changes(std::size_t p) const { return moves_[p] >> 4; }
   // Extra cost of the move in direction d out of the cell with passable index p.
-  int extra(std::size_t p, int d, const LaneCosts& costs) const {
-    return ((moves_[p] >> d) & 1 ? costs.against : 0) +
-           ((moves_[p] >> (4 + d)) & 1 ? costs.change : 0);
-  }
+  int extra(std::size_t p, int d, const LaneCosts& costs) const { return extra_of(moves_[p], d, costs); }
   // against(p) | changes(p) << 4: what extra() reads, for callers that
-  // turn it into a cost with a table of their own (CellDistances).
+  // tabulate extra_of() over all 256 values (CellDistances).
   std::uint8_t moves(std::size_t p) const { return moves_[p]; }
+  // The extra cost of a move in direction d out of a cell whose moves() are `bits`.
+  static int extra_of(unsigned bits, int d, const LaneCosts& costs) {
+    return ((bits >> d) & 1 ? costs.against : 0) + ((bits >> (4 + d)) & 1 ? costs.change : 0);
+  }
   // Cells that have a lane (0: the map has no two-lane aisle).
   std::size_t lane_cells() const { return lane_cells_; }
 
